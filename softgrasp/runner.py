@@ -1,10 +1,13 @@
 """Execute the book's notebooks with papermill, in book order, from one list.
 
 ``notebooks/index.txt`` is the single list of chapters: one notebook stem per
-line, ``#`` starts a comment, the order is the book's order. :func:`run`
-executes each listed notebook with papermill (kernel ``python3``, working
-directory = the notebooks folder) into the output folder, passing every
-notebook the same two parameters:
+line, ``#`` starts a comment, the order is the book's order. Each chapter is
+stored as a MyST Markdown notebook, ``notebooks/<stem>.md`` (jupytext's ``myst``
+format, as in QuantEcon's lectures), so that a change to a chapter reads as a
+diff; no ``.ipynb`` source is kept. :func:`run` converts each listed chapter
+with jupytext's API and executes it with papermill (kernel ``python3``, working
+directory = the notebooks folder) into ``<output>/<stem>.ipynb``, the executed
+notebook Jupyter Book renders, passing every notebook the same two parameters:
 
 - ``quick``: ``True`` for the reduced settings of tests and CI, ``False`` for
   the full settings the committed results and the book are made with;
@@ -38,6 +41,8 @@ QUICK_RESULTS_DIR = ROOT / "build" / "results-quick"
 INDEX_NAME = "index.txt"
 KERNEL = "python3"
 REQUIRED_PARAMETERS = ("quick", "results_dir")
+SOURCE_SUFFIX = ".md"
+"""Chapters are MyST Markdown notebooks (jupytext)."""
 
 _STEM = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]*")
 
@@ -71,8 +76,9 @@ def read_index(path) -> list[str]:
         if not entry:
             continue
         where = f"{path}:{number}"
-        if entry.endswith(".ipynb"):
-            raise ValueError(f"{where}: list the stem {entry[:-6]!r}, not the file name {entry!r}")
+        for suffix in (".ipynb", SOURCE_SUFFIX):
+            if entry.endswith(suffix):
+                raise ValueError(f"{where}: list the stem {entry[:-len(suffix)]!r}, not the file name {entry!r}")
         if not _STEM.fullmatch(entry):
             raise ValueError(f"{where}: {entry!r} is not a notebook stem (letters, digits, _ . -)")
         if entry in names:
@@ -124,15 +130,38 @@ def write_toc(names: list[str], toc_path, output_dir) -> Path:
     return toc_path
 
 
+def read_source(notebook):
+    """The chapter ``notebook`` (a MyST Markdown file) as an ``nbformat`` notebook, through jupytext."""
+    import jupytext
+
+    return jupytext.read(str(notebook))
+
+
+def source_path(notebooks_dir, name: str) -> Path:
+    """Where the chapter ``name`` lives: ``<notebooks_dir>/<name>.md``."""
+    return Path(notebooks_dir) / f"{name}{SOURCE_SUFFIX}"
+
+
+def declared_parameters(notebook) -> dict:
+    """The names the chapter's cell tagged ``parameters`` defines, with papermill's description of each."""
+    import tempfile
+
+    import nbformat
+    import papermill
+
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / f"{Path(notebook).stem}.ipynb"
+        nbformat.write(read_source(notebook), path)
+        return papermill.inspect_notebook(str(path))
+
+
 def check_parameters(notebook: Path) -> None:
     """Refuse a notebook whose ``parameters`` cell lacks ``quick`` or ``results_dir``.
 
     Without the check papermill would only log a warning and the notebook would
     silently run with its own defaults (full settings, its own results folder).
     """
-    import papermill
-
-    declared = papermill.inspect_notebook(str(notebook))
+    declared = declared_parameters(notebook)
     missing = [name for name in REQUIRED_PARAMETERS if name not in declared]
     if missing:
         raise NotebookFailed(notebook.stem, f"{notebook}: its cell tagged 'parameters' must define "
@@ -141,9 +170,7 @@ def check_parameters(notebook: Path) -> None:
 
 def _source_cell_index(notebook: Path, source: str, fallback: int) -> int:
     """Index of the failing cell in the source notebook (papermill counts its injected cell too)."""
-    import nbformat
-
-    cells = nbformat.read(notebook, as_version=4).cells
+    cells = read_source(notebook).cells
     for index, cell in enumerate(cells):
         if cell.cell_type == "code" and cell.source == source:
             return index
@@ -168,14 +195,18 @@ def _fold_injected_parameters(path) -> None:
 
 
 def execute(notebook, output_path, parameters: dict, cwd, progress: bool = True) -> Path:
-    """Execute one notebook with papermill into ``output_path``, atomically.
+    """Execute one chapter (MyST Markdown) with papermill into ``output_path`` (``.ipynb``), atomically.
 
-    papermill saves the notebook after every cell; it saves into a temporary
+    The chapter is converted with jupytext into a temporary ``.ipynb`` that
+    papermill reads. papermill saves the notebook after every cell; it saves into a temporary
     file beside ``output_path`` that is renamed over it only when every cell
     ran, and deleted otherwise. A failing cell raises :class:`NotebookFailed`
     with the cell's index in the source notebook, its first line and the
     error's name and value.
     """
+    import tempfile
+
+    import nbformat
     import papermill
     from papermill.exceptions import PapermillExecutionError
 
@@ -183,9 +214,12 @@ def execute(notebook, output_path, parameters: dict, cwd, progress: bool = True)
 
     notebook, output_path = Path(notebook), Path(output_path)
     try:
-        with atomic_path(output_path, suffix=".partial.ipynb") as tmp:
+        with tempfile.TemporaryDirectory(prefix="softgrasp-") as scratch, \
+                atomic_path(output_path, suffix=".partial.ipynb") as tmp:
+            source = Path(scratch) / f"{notebook.stem}.ipynb"
+            nbformat.write(read_source(notebook), source)
             papermill.execute_notebook(
-                str(notebook), str(tmp), parameters=parameters, kernel_name=KERNEL, cwd=str(cwd),
+                str(source), str(tmp), parameters=parameters, kernel_name=KERNEL, cwd=str(cwd),
                 progress_bar={"desc": notebook.stem, "leave": False} if progress else False,
             )
             _fold_injected_parameters(tmp)
@@ -228,20 +262,20 @@ def run(only=None, quick: bool = False, output_dir=None, results_dir=None, noteb
 
     names = read_index(notebooks_dir / INDEX_NAME)
     chosen = select(names, only, flag=only_flag)
-    missing = [n for n in chosen if not (notebooks_dir / f"{n}.ipynb").is_file()]
+    missing = [n for n in chosen if not source_path(notebooks_dir, n).is_file()]
     if missing:
         raise NotebookFailed(missing[0], f"{notebooks_dir / INDEX_NAME} lists "
                                          f"{', '.join(missing)} but {notebooks_dir} has no "
-                                         f"{', '.join(m + '.ipynb' for m in missing)}")
+                                         f"{', '.join(m + SOURCE_SUFFIX for m in missing)}")
     for name in chosen:
-        check_parameters(notebooks_dir / f"{name}.ipynb")
+        check_parameters(source_path(notebooks_dir, name))
 
     write_toc(names, toc, output_dir)
     results_dir.mkdir(parents=True, exist_ok=True)
     parameters = {"quick": bool(quick), "results_dir": os.path.relpath(results_dir, notebooks_dir)}
     done = []
     for name in tqdm(chosen, desc="notebooks", unit="notebook", disable=not progress):
-        done.append(execute(notebooks_dir / f"{name}.ipynb", output_dir / f"{name}.ipynb",
+        done.append(execute(source_path(notebooks_dir, name), output_dir / f"{name}.ipynb",
                             parameters, cwd=notebooks_dir, progress=progress))
     return done
 

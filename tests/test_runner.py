@@ -6,6 +6,7 @@ import json
 import subprocess
 import sys
 
+import jupytext
 import nbformat
 import pytest
 
@@ -21,7 +22,7 @@ def _notebook(path, *cells, parameters='quick = False\nresults_dir = "results"')
     params.metadata["tags"] = ["parameters"]
     nb.cells = [nbformat.v4.new_markdown_cell("# a throwaway chapter"), params]
     nb.cells += [nbformat.v4.new_code_cell(src) for src in cells]
-    nbformat.write(nb, path)
+    jupytext.write(nb, path.with_suffix(".md"), fmt="md:myst")
 
 
 @pytest.fixture
@@ -34,8 +35,8 @@ def book(tmp_path):
               "out.mkdir(parents=True, exist_ok=True)\n"
               "(out / (NAME + '.json')).write_text(json.dumps("
               "{'quick': quick, 'cwd': os.getcwd(), 'results_dir': results_dir}))")
-    _notebook(nbdir / "first.ipynb", "NAME = 'first'", record)
-    _notebook(nbdir / "second.ipynb", "NAME = 'second'", record, "print('done')")
+    _notebook(nbdir / "first.md", "NAME = 'first'", record)
+    _notebook(nbdir / "second.md", "NAME = 'second'", record, "print('done')")
     (nbdir / "index.txt").write_text("# chapters\nsecond  # runs first\n\nfirst\n")
     return {"notebooks": nbdir, "output": tmp_path / "book" / "notebooks", "results": tmp_path / "results"}
 
@@ -74,7 +75,7 @@ def test_table_of_contents_follows_the_index(book):
 
 
 def test_failure_names_notebook_and_cell_and_leaves_no_output(book):
-    _notebook(book["notebooks"] / "boom.ipynb", "x = 1", "y = x / 0", "print('never')")
+    _notebook(book["notebooks"] / "boom.md", "x = 1", "y = x / 0", "print('never')")
     (book["notebooks"] / "index.txt").write_text("first\nboom\nsecond\n")
     with pytest.raises(runner.NotebookFailed) as info:
         _run(book, quick=True)
@@ -89,7 +90,7 @@ def test_failure_names_notebook_and_cell_and_leaves_no_output(book):
 
 
 def test_failure_on_the_command_line_exits_1_with_one_line(book, capsys):
-    _notebook(book["notebooks"] / "boom.ipynb", "raise KeyError('missing key')")
+    _notebook(book["notebooks"] / "boom.md", "raise KeyError('missing key')")
     (book["notebooks"] / "index.txt").write_text("boom\n")
     status = main(["run-notebooks", "--quick", "--no-progress", "--notebooks-dir", str(book["notebooks"]),
                    "--output-dir", str(book["output"]), "--results-dir", str(book["results"])])
@@ -124,7 +125,7 @@ def test_missing_notebook_fails_before_anything_runs(book):
 
 
 def test_notebook_without_required_parameters_is_refused(book):
-    _notebook(book["notebooks"] / "bare.ipynb", "print(1)", parameters="quick = False")
+    _notebook(book["notebooks"] / "bare.md", "print(1)", parameters="quick = False")
     (book["notebooks"] / "index.txt").write_text("bare\n")
     with pytest.raises(runner.NotebookFailed, match="results_dir"):
         _run(book, quick=True)
@@ -146,6 +147,13 @@ def test_bad_index_lines_are_refused(tmp_path, text, message):
 def test_select_keeps_book_order():
     assert runner.select(["a", "b", "c"], ["c", "a"]) == ["a", "c"]
     assert runner.select(["a", "b"], None) == ["a", "b"]
+
+
+def test_chapters_are_myst_text_only():
+    names = runner.read_index(runner.NOTEBOOKS_DIR / runner.INDEX_NAME)
+    for name in names:
+        assert runner.source_path(runner.NOTEBOOKS_DIR, name).is_file()
+    assert not list(runner.NOTEBOOKS_DIR.glob("*.ipynb"))  # no JSON source is committed
 
 
 def test_the_repository_index_ends_with_the_scorecard():

@@ -81,11 +81,9 @@ def test_values_are_formatted_for_reading(value, unit, text):
 
 
 def test_the_scorecard_notebook_is_thin_and_parameterised():
-    import nbformat
-
     from softgrasp import runner
 
-    nb = nbformat.read(runner.NOTEBOOKS_DIR / "scorecard.ipynb", as_version=4)
+    nb = runner.read_source(runner.source_path(runner.NOTEBOOKS_DIR, "scorecard"))
     params = [c for c in nb.cells if "parameters" in c.metadata.get("tags", [])]
     assert len(params) == 1
     assert "quick" in params[0].source and "results_dir" in params[0].source
