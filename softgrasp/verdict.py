@@ -1,0 +1,90 @@
+"""The scorecard's verdict scale, written once, and the one function that applies it.
+
+Every claim a chapter checks is scored by :func:`judge` (or :func:`compare`, for a
+number against the paper's within a tolerance fixed in advance). The chapter never
+writes a verdict itself: it says what it computed (``agrees``: did the computation
+agree with the paper?) and how the claim was tested (``basis``); the verdict follows
+by rule:
+
+================  ===========================================================  ==================
+basis             what the test was                                             verdict if agrees
+================  ===========================================================  ==================
+``independent``   a computation that could have come out otherwise              reproduced
+``construction``  true because our model is built so (name the assumption)     consistent
+``assumption``    holds only under an assumption the paper does not state      conditional
+``measurement``   rests on a measurement this companion can only simulate      not testable here
+================  ===========================================================  ==================
+
+A computed disagreement is ``differs`` whatever the basis, except ``measurement``
+(a simulated value is shown as simulated, never scored against the measurement);
+``agrees=None`` (nothing computed yet) is ``pending``.
+"""
+
+from __future__ import annotations
+
+import math
+
+VERDICTS = ("reproduced", "consistent", "conditional", "differs", "not testable here", "pending")
+"""Every verdict of the scale, in the scorecard's order."""
+
+BASES = ("independent", "construction", "assumption", "measurement")
+"""How a claim was tested (see the module docstring)."""
+
+_AGREE = {"independent": "reproduced", "construction": "consistent", "assumption": "conditional"}
+
+
+def verdict_of(agrees: bool | None, basis: str) -> str:
+    """The verdict that the rule of the module docstring gives ``agrees`` on ``basis``."""
+    if basis not in BASES:
+        raise ValueError(f"basis must be one of {', '.join(BASES)}, got {basis!r}")
+    if agrees is not None and not isinstance(agrees, bool):
+        agrees = bool(agrees)  # numpy booleans
+    if basis == "measurement":
+        return "not testable here"
+    if agrees is None:
+        return "pending"
+    return _AGREE[basis] if agrees else "differs"
+
+
+def judge(claim_id: str, *, ours, agrees: bool | None, basis: str, tolerance: str = "",
+          unit: str = "", assumption: str = "", note: str = "") -> dict:
+    """One scorecard entry, its verdict derived from ``agrees`` and ``basis``.
+
+    ``ours``: what the chapter computed (a number, a list, a short text); ``tolerance``:
+    the agreement criterion, fixed before the computation, with its reason;
+    ``assumption``: for ``construction`` and ``assumption``, the assumption that makes the
+    claim hold (required there).
+    """
+    verdict = verdict_of(agrees, basis)
+    if basis in ("construction", "assumption") and not assumption:
+        raise ValueError(f"assumption must name what makes {claim_id!r} hold on basis {basis!r}")
+    return {"id": claim_id, "our_value": ours, "unit": unit, "tolerance": tolerance, "basis": basis,
+            "assumption": assumption, "verdict": verdict, "note": note}
+
+
+def within(ours: float, paper: float, rel_tol: float | None = None, abs_tol: float | None = None) -> bool:
+    """``|ours - paper| <= max(rel_tol |paper|, abs_tol)``; at least one tolerance must be given."""
+    if rel_tol is None and abs_tol is None:
+        raise ValueError("rel_tol or abs_tol must be given")
+    bound = max((rel_tol or 0.0) * abs(paper), abs_tol or 0.0)
+    return bool(math.isfinite(ours) and abs(ours - paper) <= bound)
+
+
+def compare(claim_id: str, ours: float, paper: float, *, rel_tol: float | None = None,
+            abs_tol: float | None = None, basis: str = "independent", reason: str = "", unit: str = "",
+            assumption: str = "", note: str = "") -> dict:
+    """A numeric claim scored by :func:`judge`: agreement is :func:`within` the given tolerance.
+
+    ``reason`` says why the tolerance is what it is (it is printed beside it).
+    """
+    parts = []
+    if rel_tol is not None:
+        parts.append(f"relative {rel_tol:g}")
+    if abs_tol is not None:
+        parts.append(f"absolute {abs_tol:g}{' ' + unit if unit else ''}")
+    tolerance = " or ".join(parts) + (f" ({reason})" if reason else "")
+    return judge(claim_id, ours=float(ours), agrees=within(float(ours), float(paper), rel_tol, abs_tol),
+                 basis=basis, tolerance=tolerance, unit=unit, assumption=assumption, note=note)
+
+
+__all__ = ["VERDICTS", "BASES", "verdict_of", "judge", "within", "compare"]
