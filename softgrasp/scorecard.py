@@ -14,16 +14,10 @@ import html
 from collections import Counter
 
 from softgrasp.results import VERDICTS, load_results
+from softgrasp.viz.tables import Cell, format_value, html_table, verdict_cell
 
 PENDING = "pending"
 ORDER = (*VERDICTS, PENDING)
-
-_COLOURS = {  # text, background: readable on the light and the dark theme
-    "reproduced": ("#0b3d1a", "#c9ecd3"),
-    "differs": ("#5a1d00", "#fbd9c2"),
-    "not reproducible": ("#4a0a0a", "#f3c4c4"),
-    PENDING: ("#333333", "#e6e6e6"),
-}
 
 COLUMNS = ("Claim (source)", "Paper", "Ours", "Tolerance", "Verdict", "Note")
 
@@ -95,34 +89,7 @@ def counts(table: list[dict]) -> dict[str, int]:
     return {v: tally.get(v, 0) for v in ORDER} | {v: n for v, n in tally.items() if v not in ORDER}
 
 
-def format_value(value, unit: str = "") -> str:
-    """A value for the table: numbers to 6 significant digits, lists joined by '; ', unit appended."""
-    if value is None or value == "":
-        return "—"
-    if isinstance(value, bool):
-        text = "yes" if value else "no"
-    elif isinstance(value, float):
-        text = f"{value:.6g}"
-    elif isinstance(value, (list, tuple)):
-        text = "; ".join(format_value(v) for v in value)
-    elif isinstance(value, dict):
-        text = "; ".join(f"{k} = {format_value(v)}" for k, v in value.items())
-    else:
-        text = str(value)
-    return f"{text} {unit}" if unit and unit != "-" else text
-
-
-def _cell(text: str, style: str = "") -> str:
-    attr = f' style="{style}"' if style else ""
-    return f"<td{attr}>{text}</td>"
-
-
-def _verdict_cell(verdict: str) -> str:
-    fg, bg = _COLOURS.get(verdict, _COLOURS[PENDING])
-    return _cell(html.escape(verdict), f"color:{fg};background:{bg};font-weight:600;white-space:nowrap")
-
-
-def _row_html(r: dict, link_chapters: bool) -> str:
+def _row(r: dict, link_chapters: bool) -> list:
     ours = html.escape(format_value(r["our_value"], r["our_unit"] or r["unit"]))
     if r["reported_by"]:
         name = html.escape(r["reported_by"])
@@ -130,21 +97,16 @@ def _row_html(r: dict, link_chapters: bool) -> str:
         ours += f'<br><small>{where}{" (quick run)" if r["quick"] else ""}</small>'
     claim = (f'{html.escape(r["statement"])}<br><small><code>{html.escape(r["id"])}</code> '
              f'({html.escape(r["source"])})</small>')
-    return "<tr>" + "".join([
-        _cell(claim),
-        _cell(html.escape(format_value(r["paper_value"], r["unit"]))), _cell(ours),
-        _cell(html.escape(r["tolerance"] or "—")), _verdict_cell(r["verdict"]),
-        _cell(html.escape(r["note"])),
-    ]) + "</tr>"
+    return [Cell(claim, raw=True), format_value(r["paper_value"], r["unit"]), Cell(ours, raw=True),
+            r["tolerance"], verdict_cell(r["verdict"]), r["note"]]
 
 
 def counts_html(tally: dict[str, int]) -> str:
     """The verdict counts as one small table: a coloured column per verdict, then the total."""
-    head = "".join(_verdict_cell(v).replace("<td", "<th", 1).replace("</td>", "</th>") for v in tally)
-    body = "".join(_cell(str(n), "text-align:center") for n in tally.values())
-    total = _cell(str(sum(tally.values())), "text-align:center")
-    return (f'<table class="sg-scorecard-counts"><thead><tr>{head}<th>claims</th></tr></thead>'
-            f"<tbody><tr>{body}{total}</tr></tbody></table>")
+    centred = "text-align:center"
+    return html_table([*(verdict_cell(v) for v in tally), "claims"],
+                      [[*(Cell(n, centred) for n in tally.values()), Cell(sum(tally.values()), centred)]],
+                      css_class="sg-scorecard-counts")
 
 
 def table_html(table: list[dict], link_chapters: bool = True) -> str:
@@ -153,10 +115,8 @@ def table_html(table: list[dict], link_chapters: bool = True) -> str:
     ``link_chapters`` links a reported value to its chapter's page, which sits
     beside the scorecard in the built book.
     """
-    head = "".join(f"<th>{c}</th>" for c in COLUMNS)
-    body = "\n".join(_row_html(r, link_chapters) for r in table)
-    return (f'<div style="overflow-x:auto"><table class="sg-scorecard">'
-            f"<thead><tr>{head}</tr></thead>\n<tbody>\n{body}\n</tbody></table></div>")
+    body = html_table(COLUMNS, [_row(r, link_chapters) for r in table], css_class="sg-scorecard")
+    return f'<div style="overflow-x:auto">{body}</div>'
 
 
 def render(results_dir, claims: list[dict] | None = None, link_chapters: bool = True) -> str:

@@ -68,16 +68,18 @@ def test_the_claims_own_chapter_wins_and_strays_are_listed(tmp_path):
     assert "<code>typo</code> (other)" in scorecard.render(tmp_path, claims)
 
 
-@pytest.mark.parametrize("value, unit, text", [
-    (None, "", "—"),
-    (91.6543219, "deg", "91.6543 deg"),
-    ([47.34, 136.82], "deg", "47.34; 136.82 deg"),
-    ("smallest", "-", "smallest"),
-    (True, "", "yes"),
-    (3, "N", "3 N"),
-])
-def test_values_are_formatted_for_reading(value, unit, text):
-    assert scorecard.format_value(value, unit) == text
+def test_every_verdict_has_its_colour_on_the_page(tmp_path):
+    from softgrasp.verdict import VERDICTS
+    from softgrasp.viz.tables import VERDICT_COLOURS
+
+    claims = [{"id": f"c{i}", "statement": "s", "paper_value": "1", "unit": "-", "source": "Table 2",
+               "chapter": "ch"} for i in range(len(VERDICTS))]
+    save_chapter("ch", [dict(id=f"c{i}", our_value=1.0, unit="", tolerance="t", verdict=v, note="")
+                        for i, v in enumerate(VERDICTS)], {}, tmp_path)
+    page = scorecard.render(tmp_path, claims)
+    for v in VERDICTS:
+        fg, bg = VERDICT_COLOURS[v]
+        assert f"color:{fg};background:{bg}" in page and f">{v}</td>" in page
 
 
 def test_the_scorecard_notebook_is_thin_and_parameterised():
