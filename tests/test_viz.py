@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import matplotlib
+import matplotlib.text
 
 matplotlib.use("Agg")
 
@@ -62,3 +63,119 @@ def test_the_claims_table_shows_value_unit_verdict_and_assumption():
     assert ">reproduced</td>" in page and ">consistent</td>" in page
     assert "a &lt;note&gt; (assumption: inextensible)" in page
     assert page.count("<tr>") == 3
+
+
+# ----------------------------------------------------------------------------- drawings
+
+import matplotlib.pyplot as plt  # noqa: E402
+from deap import tools  # noqa: E402
+
+from softgrasp import finger, grasp, kinematics, material  # noqa: E402
+from softgrasp import viz  # noqa: E402
+
+
+@pytest.fixture(autouse=True)
+def _close_figures():
+    yield
+    plt.close("all")
+
+
+@pytest.fixture(scope="module")
+def model():
+    return finger.finger_model("paper", "step")
+
+
+SQUARE = (np.full(4, np.pi / 2), np.arange(4) * np.pi / 2)
+
+
+def test_grasp_3d_draws_sphere_contacts_normals_and_fingers():
+    A = 0.054
+    ax = viz.grasp.grasp_3d(*SQUARE, A, label="square")
+    assert ax.name == "3d" and ax.get_xlabel() == "x (m)" and ax.get_zlabel() == "z (m)"
+    assert len(ax.collections) == 3  # the sphere's surface, the contacts, the normals
+    assert len(ax.lines) == 1 + 4  # the xoy circle and one finger per contact
+    contacts = np.array(ax.collections[1]._offsets3d).T
+    np.testing.assert_allclose(contacts, grasp.contact_points(*SQUARE, A), atol=1e-12)
+    assert ax.get_legend_handles_labels()[1] == ["square"]
+    assert len(viz.grasp.grasp_3d(*SQUARE, A, fingers=False).lines) == 1
+
+
+def test_fingers_reach_their_contacts_from_the_palm():
+    A = 0.054
+    arcs = viz.grasp.fingers_to_contacts(*SQUARE, A, n=30)
+    assert arcs.shape == (4, 30, 3)
+    np.testing.assert_allclose(arcs[:, -1], grasp.contact_points(*SQUARE, A), atol=1e-9)
+    np.testing.assert_allclose(arcs[:, 0, 2], 1.5 * A)  # every finger hangs from the palm
+    np.testing.assert_allclose(np.hypot(*arcs[:, 0, :2].T), 1.25 * A)
+
+
+def test_convergence_draws_best_mean_and_optimum():
+    log = tools.Logbook()
+    for g, (best, avg) in enumerate([(1.0, 0.5), (2.0, 1.0), (3.0, 2.5)]):
+        log.record(gen=g, max=best, avg=avg)
+    fig, ax = plt.subplots()
+    assert viz.grasp.convergence(log, ax=ax, label="run", optimum=3.5) is ax
+    best, mean = ax.lines[:2]
+    np.testing.assert_array_equal(best.get_ydata(), [1.0, 2.0, 3.0])
+    np.testing.assert_array_equal(mean.get_ydata(), [0.5, 1.0, 2.5])
+    assert ax.get_legend_handles_labels()[1] == ["run", "run (mean)", "exact optimum"]
+    assert ax.get_xlabel() == "generation"
+    assert len(viz.grasp.convergence(log, mean=False, label=None).lines) == 1
+
+
+def test_arcs_and_frames_in_millimetres():
+    L, k = 0.1, np.array([5.0, 20.0])
+    ax = viz.finger.arcs_xz(k, L, n=25, labels=["a", "b"])
+    arcs = [line for line in ax.lines if line.get_label() in ("a", "b")]
+    tips = kinematics.transform(k, L)[:, :3, 3] * 1e3
+    for line, tip in zip(arcs, tips):
+        assert len(line.get_xdata()) == 25
+        np.testing.assert_allclose([line.get_xdata()[-1], line.get_ydata()[-1]], tip[[0, 2]], atol=1e-9)
+    arrows = [t for t in ax.texts if isinstance(t, matplotlib.text.Annotation)]
+    names = [t.get_text() for t in ax.texts if t not in arrows]
+    assert len(arrows) == 2 * 3  # x and z arrows at the two tips and the base
+    assert sorted(names) == sorted(["x", "z"] * 3 + [" base"])
+    assert "(mm)" in ax.get_xlabel() and len(viz.finger.arcs_xz(k, L, frames=False).texts) == 0
+    assert viz.finger.frame_xz(np.eye(4), 0.01, ax=ax) is ax
+
+
+def test_fingers_in_the_fig14_frame_start_at_the_origin(model):
+    L = model.geometry.length
+    arcs = kinematics.arc_points(np.array([1e-9, 10.0]), L, 20)
+    ax = viz.finger.fingers_fig14(arcs, L, labels=["straight", "bent"])
+    straight = next(line for line in ax.lines if line.get_label() == "straight")
+    np.testing.assert_allclose(straight.get_ydata(), 0.0, atol=1e-6)
+    assert ax.lines[0].get_label() == "before ventilation"
+    np.testing.assert_allclose(ax.lines[0].get_xdata(), [-L * 1e3, 0.0])
+
+
+def test_profile_fills_body_cavities_and_bottom_layer(model):
+    ax = viz.finger.profile(model.geometry, title="step")
+    labels = [p.get_label() for p in ax.patches]
+    assert {"silicone", "cavity", "bottom layer"} <= set(labels)
+    assert len(ax.patches) == 2 + len(model.geometry.profile().cavities)
+    assert ax.get_title() == "step"
+
+
+def test_bending_curves_follow_the_model_and_stop_at_its_limit(model):
+    P = np.array([10e3, 30e3])
+    p_max = 2 * model.max_pressure  # past the model's limit: the curve is cut short
+    ax = viz.finger.bending_curves({"m": model}, p_max, n=11, markers=P)
+    curve, cross, marks = ax.lines
+    np.testing.assert_allclose(curve.get_xdata()[-1], model.max_pressure / 1e3)
+    np.testing.assert_allclose(curve.get_ydata(), np.degrees(model.bending_angle(curve.get_xdata() * 1e3)))
+    assert "valid to" in curve.get_label() and cross.get_marker() == "x"
+    np.testing.assert_allclose(marks.get_ydata(), np.degrees(model.bending_angle(P)))
+    inside = viz.finger.bending_curves({"m": model}, 0.5 * model.max_pressure, n=11)
+    assert len(inside.lines) == 1 and inside.lines[0].get_label() == "m"
+    np.testing.assert_allclose(viz.finger.valid_pressures(model, p_max, 5)[-1], model.max_pressure)
+
+
+def test_stress_stretch_one_curve_per_mode_in_the_unit():
+    m = material.preset("ecoflex-00-30")
+    lam = np.linspace(1.0, 2.0, 9)
+    ax = viz.finger.stress_stretch(m, lam, scale=1e-6, unit="MPa")
+    assert [line.get_label() for line in ax.lines] == ["uniaxial", "planar", "equibiaxial"]
+    np.testing.assert_allclose(ax.lines[0].get_ydata(), m.nominal_stress(lam, "uniaxial") * 1e-6)
+    assert ax.get_ylabel() == "nominal stress (MPa)"
+    assert ax.lines[0].get_ydata()[0] == pytest.approx(0.0, abs=1e-12)  # unstressed at lambda = 1

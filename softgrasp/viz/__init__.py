@@ -1,12 +1,22 @@
 """The presentation layer: every drawing and table of the chapters and the scorecard.
 
+- :mod:`softgrasp.viz.grasp` the sphere with contacts and fingers, the GA's convergence
+- :mod:`softgrasp.viz.finger` finger arcs and frames, the section, bending and stress-stretch curves
 - :mod:`softgrasp.viz.tables` one value formatter, one HTML table builder, the claims table
+- :mod:`softgrasp.viz.axes` the ``ax`` convention below
 
-Nothing here computes a result that a chapter reports: the numbers come from the
-models; this package only draws and formats them.
+**The ax convention.** Every drawing function takes the data first and the
+matplotlib axes as the keyword ``ax``; ``ax=None`` draws on a new figure. Every
+drawing function returns the axes it drew on, so calls chain
+(``viz.grasp.grasp_3d(a, b, A).set_title(...)``) and several drawings share one
+axes (``ax = viz.finger.bending_curves(...); viz.finger.bending_curves(..., ax=ax)``).
+
+Nothing here computes a number that a chapter reports: the numbers come from the
+models; this package only draws and formats them, converting SI units to the
+units of the labels (mm, kPa, degrees) at this edge.
 """
 
-from softgrasp.viz import tables
+from softgrasp.viz import axes, finger, grasp, tables
 from softgrasp.viz.tables import claims_table, format_value, html_table, table
 
-__all__ = ["tables", "claims_table", "format_value", "html_table", "table"]
+__all__ = ["axes", "finger", "grasp", "tables", "claims_table", "format_value", "html_table", "table"]

@@ -1,4 +1,4 @@
-"""Figures of the finger chapters (matplotlib): arcs and frames, bending curves, stress-stretch curves.
+"""Finger drawings (matplotlib): arcs and frames, the section, bending and stress-stretch curves.
 
 Drawing aids only: the numbers a chapter reports come from :mod:`softgrasp.finger`,
 :mod:`softgrasp.kinematics` and :mod:`softgrasp.material`. Lengths are drawn in mm,
@@ -18,32 +18,32 @@ import numpy as np
 
 from softgrasp import kinematics
 from softgrasp.finger import to_fig14
+from softgrasp.viz.axes import axes
 
 MM = 1e3
 """Metres to millimetres."""
 
 
-def _ax(ax, figsize=(6, 4)):
-    return plt.figure(figsize=figsize).add_subplot() if ax is None else ax
-
-
 # ----------------------------------------------------------------------------- arcs and frames
 
 
-def frame_xz(ax, T, size, label=None, colors=("C3", "C0"), origin_marker=True):
+def frame_xz(T, size, ax=None, label=None, colors=("C3", "C0"), origin_marker=True):
     """Draw the x and z axes of the frame ``T`` (4x4, base frame, m) in the x-z plane (mm).
 
     ``size`` (m) is the drawn length of each axis. The y axis (out of the plane) is
-    marked by a dot at the origin.
+    marked by a dot at the origin. Returns the axes.
     """
+    ax = axes(ax, (6, 5))
     T = np.asarray(T, dtype=float)
     o = T[:3, 3] * MM
     for j, (name, c) in enumerate(zip(("x", "z"), colors)):
         d = T[:3, 2 * j] * size * MM
-        ax.plot([o[0], o[0] + 1.25 * d[0]], [o[2], o[2] + 1.25 * d[2]], color="k", alpha=0.0)  # let autoscale see the arrow
+        # an invisible line lets autoscale see the arrow
+        ax.plot([o[0], o[0] + 1.25 * d[0]], [o[2], o[2] + 1.25 * d[2]], color="k", alpha=0.0)
         ax.annotate("", xy=(o[0] + d[0], o[2] + d[2]), xytext=(o[0], o[2]),
                     arrowprops=dict(arrowstyle="-|>", color=c, lw=1.4, shrinkA=0, shrinkB=0))
-        ax.text(o[0] + 1.12 * d[0], o[2] + 1.12 * d[2], name, color=c, ha="center", va="center", fontsize=9)
+        ax.text(o[0] + 1.12 * d[0], o[2] + 1.12 * d[2], name, color=c, ha="center", va="center",
+                fontsize=9)
     if origin_marker:
         ax.plot(o[0], o[2], "o", color="k", ms=3)
     if label:
@@ -51,13 +51,14 @@ def frame_xz(ax, T, size, label=None, colors=("C3", "C0"), origin_marker=True):
     return ax
 
 
-def arcs_xz(ax, curvatures, length, n=60, frames=True, frame_size=None, labels=None, cmap="viridis"):
-    """Constant-curvature fingers (Eqs. (4)-(5)) of ``length`` (m) at each curvature (1/m), in the x-z plane (mm).
+def arcs_xz(curvatures, length, ax=None, n=60, frames=True, frame_size=None, labels=None,
+            cmap="viridis"):
+    """Constant-curvature fingers (Eqs. (4)-(5)) of ``length`` (m) at each curvature (1/m), x-z plane (mm).
 
     With ``frames``, the tip frame ``T`` of Eq. (6) is drawn at every tip and the base
     frame once. Returns the axes.
     """
-    ax = _ax(ax, (6, 5))
+    ax = axes(ax, (6, 5))
     k = np.atleast_1d(np.asarray(curvatures, dtype=float))
     size = 0.15 * length if frame_size is None else frame_size
     colors = plt.get_cmap(cmap)(np.linspace(0.0, 0.85, len(k)))
@@ -67,29 +68,37 @@ def arcs_xz(ax, curvatures, length, n=60, frames=True, frame_size=None, labels=N
         ax.plot(p[:, 0], p[:, 2], color=c, lw=2.5, solid_capstyle="round",
                 label=None if labels is None else labels[i])
         if frames:
-            frame_xz(ax, T[i], size)
+            frame_xz(T[i], size, ax=ax)
     if frames:
-        frame_xz(ax, np.eye(4), size, label="base")
+        frame_xz(np.eye(4), size, ax=ax, label="base")
     ax.set(xlabel="x of the base frame (mm)", ylabel="z of the base frame (mm)", aspect="equal")
     return ax
 
 
-def fingers_fig14(ax, arcs, length, labels=None, cmap="viridis"):
-    """Bent fingers (``(m, n, 3)`` base-frame arcs, m) drawn in the Fig. 14a frame (mm), the unbent one dashed."""
-    ax = _ax(ax, (6, 5))
+def fingers_fig14(arcs, length, ax=None, labels=None, cmap="viridis"):
+    """Bent fingers (``(m, n, 3)`` base-frame arcs, m) in the Fig. 14a frame (mm), the unbent one dashed.
+
+    ``length`` (m) is the finger's length. Returns the axes.
+    """
+    ax = axes(ax, (6, 5))
     colors = plt.get_cmap(cmap)(np.linspace(0.0, 0.85, len(arcs)))
-    ax.plot([-length * MM, 0.0], [0.0, 0.0], color="0.5", ls="--", lw=1.5, label="before ventilation")
+    ax.plot([-length * MM, 0.0], [0.0, 0.0], color="0.5", ls="--", lw=1.5,
+            label="before ventilation")
     for i, (a, c) in enumerate(zip(arcs, colors)):
         x, y = to_fig14(a, length)
         ax.plot(x * MM, y * MM, color=c, lw=2.5, solid_capstyle="round",
                 label=None if labels is None else labels[i])
-    ax.set(xlabel="x, along the finger (mm)", ylabel="y, towards the bending side (mm)", aspect="equal")
+    ax.set(xlabel="x, along the finger (mm)", ylabel="y, towards the bending side (mm)",
+           aspect="equal")
     return ax
 
 
-def profile(ax, geometry, title=None):
-    """The finger's longitudinal mid-plane section (:meth:`FingerGeometry.profile`) in mm."""
-    ax = _ax(ax, (8, 2.5))
+def profile(geometry, ax=None, title=None):
+    """The finger's longitudinal mid-plane section (:meth:`FingerGeometry.profile`) in mm.
+
+    Returns the axes.
+    """
+    ax = axes(ax, (8, 2.5))
     prof = geometry.profile()
     ax.fill(*(prof.body * MM).T, color="0.8", ec="0.3", lw=0.8, label="silicone")
     for i, c in enumerate(prof.cavities):
@@ -105,22 +114,21 @@ def profile(ax, geometry, title=None):
 
 
 def valid_pressures(model, p_max, n=81):
-    """``n`` pressures (Pa) from 0 to ``min(p_max, model.max_pressure)``: the model's valid part of the range."""
+    """``n`` pressures (Pa) from 0 to ``min(p_max, model.max_pressure)``: the model's valid range."""
     top = min(float(p_max), float(model.max_pressure))
     return np.linspace(0.0, top, n)
 
 
-def bending_curves(ax, models, p_max, n=81, markers=None, styles=None, ylabel="bending angle (deg)"):
+def bending_curves(models, p_max, ax=None, n=81, markers=None, styles=None,
+                   ylabel="bending angle (deg)"):
     """Bending angle (deg) versus pressure (kPa) of each finger of ``models`` (``{label: FingerModel}``).
 
     Each curve runs over the model's valid range only (:func:`valid_pressures`); a
     curve cut short by the model's limit ends in a cross and says so in its label.
     ``markers`` (Pa): pressures to mark on each curve (those inside its range).
-    ``styles``: ``{label: dict(matplotlib kwargs)}``. Returns
-    ``{label: (pressures in Pa, angles in rad)}``.
+    ``styles``: ``{label: dict(matplotlib kwargs)}``. Returns the axes.
     """
-    ax = _ax(ax)
-    out = {}
+    ax = axes(ax)
     for i, (label, m) in enumerate(models.items()):
         P = valid_pressures(m, p_max, n)
         th = m.bending_angle(P)
@@ -136,20 +144,23 @@ def bending_curves(ax, models, p_max, n=81, markers=None, styles=None, ylabel="b
             pm = pm[pm <= P[-1]]
             if pm.size:
                 ax.plot(pm / 1e3, np.degrees(m.bending_angle(pm)), "o", color=st["color"], ms=5)
-        out[label] = (P, th)
     ax.set(xlabel="ventilation pressure (kPa)", ylabel=ylabel)
     ax.grid(alpha=0.3)
-    return out
+    return ax
 
 
-def stress_stretch(ax, material, stretch, modes=("uniaxial", "planar", "equibiaxial"), scale=1e-3,
-                   unit="kPa", ls="-", label_suffix="", colors=None):
-    """Nominal stress (``unit``; Pa times ``scale``) versus stretch of ``material`` in each test ``mode``."""
-    ax = _ax(ax)
+def stress_stretch(material, stretch, ax=None, modes=("uniaxial", "planar", "equibiaxial"),
+                   scale=1e-3, unit="kPa", ls="-", label_suffix="", colors=None):
+    """Nominal stress (``unit``; Pa times ``scale``) versus stretch of ``material`` in each test ``mode``.
+
+    Returns the axes.
+    """
+    ax = axes(ax)
     lam = np.asarray(stretch, dtype=float)
     for i, mode in enumerate(modes):
         c = (colors or {}).get(mode, f"C{i}")
-        ax.plot(lam, material.nominal_stress(lam, mode) * scale, color=c, ls=ls, label=f"{mode}{label_suffix}")
+        ax.plot(lam, material.nominal_stress(lam, mode) * scale, color=c, ls=ls,
+                label=f"{mode}{label_suffix}")
     ax.set(xlabel="stretch $\\lambda$ (-)", ylabel=f"nominal stress ({unit})")
     ax.grid(alpha=0.3)
     return ax

@@ -1,0 +1,85 @@
+"""Grasp drawings: the sphere with its contacts and fingers, the GA's convergence.
+
+Drawing aids only: contacts, normals and fitness values come from
+:mod:`softgrasp.grasp` and :mod:`softgrasp.ga`. Lengths are drawn in m, as computed.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from softgrasp import grasp, kinematics
+from softgrasp.viz.axes import axes
+
+
+def fingers_to_contacts(alpha, beta, radius, palm_height=None, palm_radius=None, n=40):
+    """Constant-curvature fingers (Eqs. 4-6) from a palm above the sphere to each contact, (n_c, n, 3) m.
+
+    Finger ``i`` hangs from the palm at azimuth ``beta_i``, ``palm_radius`` (m,
+    default 1.25 A) from the axis, ``palm_height`` (m, default 1.5 A) above the
+    centre, pointing straight down; it curls inward in its vertical plane and
+    its tip reaches the contact (:func:`softgrasp.kinematics.arc_through`). A
+    drawing aid: the fingers' own length and pressure come from the finger model.
+    """
+    A = grasp.check_radius(radius)
+    h = 1.5 * A if palm_height is None else palm_height
+    rp = 1.25 * A if palm_radius is None else palm_radius
+    alpha, beta = grasp.check_angles(alpha, beta)
+    arcs = []
+    for b, target in zip(beta, grasp.contact_points(alpha, beta, A)):
+        u = np.array([np.cos(b), np.sin(b), 0.0])  # radial direction of the finger's plane
+        base = rp * u + np.array([0.0, 0.0, h])
+        dz, du = target[2] - h, target @ u - rp  # finger frame: x up, z radially inward
+        k, L = kinematics.arc_through(dz, -du)
+        pts = kinematics.arc_points(k, L, n)  # (n, 3) in the finger frame
+        arcs.append(base + pts[:, [0]] * np.array([0, 0, 1.0]) - pts[:, [2]] * u)
+    return np.array(arcs)
+
+
+def grasp_3d(alpha, beta, radius, ax=None, label=None, color="C3", fingers=True):
+    """The sphere of ``radius`` (m), the contacts at ``alpha``, ``beta`` (rad), inward normals, fingers.
+
+    ``ax`` must be a 3-D axes (a new one when ``None``). Returns the axes.
+    """
+    ax = axes(ax, (6, 6), projection="3d")
+    A = grasp.check_radius(radius)
+    u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 48), np.linspace(0, np.pi, 24))
+    ax.plot_surface(A * np.cos(u) * np.sin(v), A * np.sin(u) * np.sin(v), A * np.cos(v),
+                    color="0.85", alpha=0.35, linewidth=0)
+    t = np.linspace(0, 2 * np.pi, 100)
+    ax.plot(A * np.cos(t), A * np.sin(t), 0 * t, color="0.5", lw=0.8, ls="--")  # the xoy plane
+    p = grasp.contact_points(alpha, beta, A)
+    ax.scatter(*p.T, color=color, s=40, depthshade=False, label=label)
+    nrm = grasp.contact_frames(alpha, beta)[..., 2]
+    ax.quiver(*p.T, *(0.35 * A * nrm).T, color=color, lw=1)
+    if fingers:
+        for arc in fingers_to_contacts(alpha, beta, A):
+            ax.plot(*arc.T, color="C0", lw=4, alpha=0.7, solid_capstyle="round")
+    lim = 1.3 * A
+    ax.set(xlim=(-lim, lim), ylim=(-lim, lim), zlim=(-lim, 1.6 * A), xlabel="x (m)", ylabel="y (m)",
+           zlabel="z (m)")
+    ax.set_box_aspect((1, 1, (1.6 + 1.3) / 2.6))
+    return ax
+
+
+def convergence(logbook, ax=None, label="", color="C0", mean=True, optimum=None,
+                ylabel="eta (m$^3$)", **line):
+    """Best (and with ``mean`` the mean) fitness per generation of a DEAP ``logbook``.
+
+    ``label`` names the best line (``None``: no legend entry); ``optimum``, when
+    given, is drawn as a dashed line labelled "exact optimum"; ``line``: matplotlib
+    options of both lines. Returns the axes.
+    """
+    ax = axes(ax)
+    gen = np.asarray(logbook.select("gen"))
+    ax.plot(gen, logbook.select("max"), color=color, label=label, **line)
+    if mean:
+        ax.plot(gen, logbook.select("avg"), color=color, ls=":", label=f"{label} (mean)" if label else None,
+                **line)
+    if optimum is not None:
+        ax.axhline(optimum, color="k", lw=0.8, ls="--", label="exact optimum")
+    ax.set(xlabel="generation", ylabel=ylabel)
+    return ax
+
+
+__all__ = ["fingers_to_contacts", "grasp_3d", "convergence"]
