@@ -3,8 +3,9 @@
 The rows come from ``data/paper/claims.csv`` (one per claim the paper makes)
 and the chapter result files in ``results_dir`` (written by
 :func:`softgrasp.results.save_chapter`). A claim that no chapter has reported
-yet is ``pending``; otherwise it carries the chapter's verdict (reproduced,
-differs, not reproducible), value, tolerance and note. The page is plain HTML
+yet is ``pending``; otherwise it carries the verdict the chapter derived through
+:func:`softgrasp.verdict.judge` (the scale of :data:`softgrasp.verdict.VERDICTS`),
+with its value, tolerance, basis, assumption and note. The page is plain HTML
 (no pandas) so it renders the same in Jupyter and in the built book.
 """
 
@@ -13,11 +14,12 @@ from __future__ import annotations
 import html
 from collections import Counter
 
-from softgrasp.results import VERDICTS, load_results
+from softgrasp.results import load_results
+from softgrasp.verdict import MEANING, VERDICTS
 from softgrasp.viz.tables import Cell, format_value, html_table, verdict_cell
 
 PENDING = "pending"
-ORDER = (*VERDICTS, PENDING)
+ORDER = VERDICTS
 
 COLUMNS = ("Claim (source)", "Paper", "Ours", "Tolerance", "Verdict", "Note")
 
@@ -57,7 +59,7 @@ def rows(claims: list[dict], results: dict[str, dict]) -> list[dict]:
             "id": c["id"], "statement": c["statement"], "source": c["source"],
             "paper_value": c["paper_value"], "unit": c["unit"], "chapter": c.get("chapter", ""),
             "our_value": None, "our_unit": "", "tolerance": "", "verdict": PENDING, "note": "",
-            "reported_by": None, "quick": False,
+            "basis": "", "assumption": "", "simulated": False, "reported_by": None, "quick": False,
         }
         entries = reported.get(c["id"], [])
         if not entries and row["chapter"]:
@@ -71,7 +73,9 @@ def rows(claims: list[dict], results: dict[str, dict]) -> list[dict]:
                 note = (note + " " if note else "") + f"(also reported by {', '.join(others)})"
             row.update(our_value=entry.get("our_value"), our_unit=entry.get("unit") or "",
                        tolerance=entry.get("tolerance", "") or "", verdict=entry.get("verdict", PENDING),
-                       note=note, reported_by=chapter, quick=_quick(results[chapter]))
+                       note=note, basis=entry.get("basis", "") or "", assumption=entry.get("assumption", "") or "",
+                       simulated=bool(entry.get("simulated", False)), reported_by=chapter,
+                       quick=_quick(results[chapter]))
         out.append(row)
     return out
 
@@ -84,21 +88,35 @@ def unlisted(claims: list[dict], results: dict[str, dict]) -> list[tuple[str, st
 
 
 def counts(table: list[dict]) -> dict[str, int]:
-    """How many claims have each verdict, in the order reproduced, differs, not reproducible, pending."""
+    """How many claims have each verdict: every verdict of the scale, in its order (zeros included)."""
     tally = Counter(r["verdict"] for r in table)
     return {v: tally.get(v, 0) for v in ORDER} | {v: n for v, n in tally.items() if v not in ORDER}
 
 
 def _row(r: dict, link_chapters: bool) -> list:
     ours = html.escape(format_value(r["our_value"], r["our_unit"] or r["unit"]))
+    if r["simulated"] and r["our_value"] not in (None, ""):
+        ours = f"<em>simulated:</em> {ours}"
     if r["reported_by"]:
         name = html.escape(r["reported_by"])
         where = f'<a href="{name}.html">{name}</a>' if link_chapters else name
         ours += f'<br><small>{where}{" (quick run)" if r["quick"] else ""}</small>'
     claim = (f'{html.escape(r["statement"])}<br><small><code>{html.escape(r["id"])}</code> '
              f'({html.escape(r["source"])})</small>')
+    tolerance = html.escape(r["tolerance"] or "—")
+    if r["basis"]:
+        tolerance += f'<br><small>basis: {html.escape(r["basis"])}</small>'
+    note = html.escape(r["note"])
+    if r["assumption"]:
+        note = f'<strong>Assumes:</strong> {html.escape(r["assumption"])}' + (f"<br>{note}" if note else "")
     return [Cell(claim, raw=True), format_value(r["paper_value"], r["unit"]), Cell(ours, raw=True),
-            r["tolerance"], verdict_cell(r["verdict"]), r["note"]]
+            Cell(tolerance, raw=True), verdict_cell(r["verdict"]), Cell(note, raw=True)]
+
+
+def scale_html() -> str:
+    """The verdict scale in words (:data:`softgrasp.verdict.MEANING`), each verdict in its colour."""
+    return html_table(["Verdict", "Meaning"], [[verdict_cell(v), MEANING[v]] for v in VERDICTS],
+                      css_class="sg-scorecard-counts")
 
 
 def counts_html(tally: dict[str, int]) -> str:
@@ -145,3 +163,10 @@ def show(results_dir, claims: list[dict] | None = None) -> None:
     from IPython.display import HTML, display
 
     display(HTML(render(results_dir, claims)))
+
+
+def show_scale() -> None:
+    """Display :func:`scale_html` in a notebook."""
+    from IPython.display import HTML, display
+
+    display(HTML(STYLE + scale_html()))

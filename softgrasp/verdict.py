@@ -27,6 +27,20 @@ import math
 VERDICTS = ("reproduced", "consistent", "conditional", "differs", "not testable here", "pending")
 """Every verdict of the scale, in the scorecard's order."""
 
+MEANING = {
+    "reproduced": "an independent computation, which could have come out otherwise, agrees within a "
+                  "tolerance fixed in advance (with the reason for that tolerance)",
+    "consistent": "agrees, but only because our model is built so (the assumption is named); "
+                  "not counted as a reproduction",
+    "conditional": "agrees only under an assumption the paper does not state (the assumption is named, "
+                   "and the result without it is shown)",
+    "differs": "computed, and does not agree",
+    "not testable here": "rests on a measurement that this companion can only simulate "
+                         "(simulated values are shown as simulated)",
+    "pending": "no chapter has checked the claim yet",
+}
+"""The scale in words, one sentence per verdict (the scorecard page prints it)."""
+
 BASES = ("independent", "construction", "assumption", "measurement")
 """How a claim was tested (see the module docstring)."""
 
@@ -53,13 +67,15 @@ def judge(claim_id: str, *, ours, agrees: bool | None, basis: str, tolerance: st
     ``ours``: what the chapter computed (a number, a list, a short text); ``tolerance``:
     the agreement criterion, fixed before the computation, with its reason;
     ``assumption``: for ``construction`` and ``assumption``, the assumption that makes the
-    claim hold (required there).
+    claim hold (required there). On basis ``measurement`` the entry is marked
+    ``simulated`` and the scorecard labels ``ours`` as a simulated value.
     """
     verdict = verdict_of(agrees, basis)
     if basis in ("construction", "assumption") and not assumption:
         raise ValueError(f"assumption must name what makes {claim_id!r} hold on basis {basis!r}")
     return {"id": claim_id, "our_value": ours, "unit": unit, "tolerance": tolerance, "basis": basis,
-            "assumption": assumption, "verdict": verdict, "note": note}
+            "assumption": assumption, "verdict": verdict, "note": note,
+            "simulated": basis == "measurement"}
 
 
 def within(ours: float, paper: float, rel_tol: float | None = None, abs_tol: float | None = None) -> bool:
@@ -87,4 +103,4 @@ def compare(claim_id: str, ours: float, paper: float, *, rel_tol: float | None =
                  basis=basis, tolerance=tolerance, unit=unit, assumption=assumption, note=note)
 
 
-__all__ = ["VERDICTS", "BASES", "verdict_of", "judge", "within", "compare"]
+__all__ = ["VERDICTS", "MEANING", "BASES", "verdict_of", "judge", "within", "compare"]
