@@ -57,9 +57,14 @@ repository:
 latex:
   use_jupyterbook_latex: false
 
+# The paper and the works its models come from (the methods page lists them all).
+bibtex_bibfiles:
+  - references.bib
+
 sphinx:
   local_extensions:
     softgrasp_offline: _ext
+    softgrasp_pages: _ext
   recursive_update: true
   config:
     # jupyter-book's default extensions without sphinx_thebe (which writes a CDN URL for
@@ -72,7 +77,9 @@ sphinx:
       - sphinx_external_toc
       - sphinx_design
       - sphinx_book_theme
+      - sphinxcontrib.bibtex
       - softgrasp_offline
+      - softgrasp_pages
     # Served from the book (relative paths are relative to _static/).
     mathjax_path: vendor/mathjax/es5/tex-mml-chtml.js
     nb_ipywidgets_js:
@@ -85,3 +92,4 @@ sphinx:
       use_source_button: false
     html_show_sourcelink: false
     nb_merge_streams: true
+    bibtex_default_style: plain

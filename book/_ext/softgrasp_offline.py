@@ -2,9 +2,10 @@
 
 The book must render with no network at all. Three things make that so:
 
-1. :func:`vendor` fetches MathJax 3, RequireJS and the ipywidgets embed manager
+1. :func:`vendor` fetches MathJax 3, RequireJS, the ipywidgets embed manager
    (``@jupyter-widgets/html-manager``, the 1.0.x line that ipywidgets 8 renders
-   with) with ``npm pack`` from the npm registry, checks each tarball against
+   with) and plotly.js (``plotly.js-dist-min``, for the static grasp explorer)
+   with ``npm pack`` from the npm registry, checks each tarball against
    the sha512 pinned in :data:`PACKAGES`, and unpacks the files a page needs
    into ``book/_static/vendor/`` (gitignored). ``_config.yml`` points
    ``mathjax_path`` and MyST-NB's ``nb_ipywidgets_js`` at them.
@@ -59,6 +60,10 @@ PACKAGES = {
     "html-manager": ("@jupyter-widgets/html-manager", "1.0.15",
                      "sha512-5thBIV6ymNgmPVOHvzx+gGy8ZSKmSazhtGw4/c4xJDVzRhG9PTeQsRjF3FUTopvFi//SABeNz1yp47bCrJ3CQA==",
                      ("dist", "package.json")),
+    # The static grasp explorer (notebooks/explore_grasp.md) draws with plotly.js.
+    "plotly": ("plotly.js-dist-min", "4.1.2",
+               "sha512-VSmS9KVNun16S8qFYYp9LlL/XBby4ueeGqB+K9AqRCVsup8dSpGULap4UyR1f2mz4pV3qjWp1sR5chwLgIKPoQ==",
+               ("plotly.min.js", "LICENSE", "package.json")),
 }
 
 

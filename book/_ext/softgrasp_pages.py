@@ -1,0 +1,117 @@
+"""The book's generated tables: the figure and table ledger, and the list of modelling assumptions.
+
+Two MyST directives, each rendering one data file of the repository as a table at build time:
+
+``{sg-ledger}``
+    ``data/paper/figures.csv``: every figure (1-16, by panel where the panels differ) and
+    table (1-2) of the paper, what it shows, the chapter that rebuilds it and its status. The
+    status is *derived*: a row's kind (rebuilt, simulated, schematic) holds only when its
+    chapter is listed in ``notebooks/index.txt`` and its source exists; otherwise the row says
+    *pending* and names the missing chapter, so nothing is silently missing. Photographs are
+    *not reproducible*, with the reason.
+``{sg-assumptions}``
+    ``data/paper/assumptions.csv``: every modelling assumption, where it is used and its
+    source, with citations into ``references.bib`` (sphinxcontrib-bibtex).
+
+The tables are written as MyST Markdown and parsed in place, so chapter links (``{doc}``) and
+citations (``{cite:p}``) are checked by the build like any other (``-W`` fails on a broken one).
+"""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+KINDS = ("rebuilt", "simulated", "schematic", "not reproducible")
+PENDING = "pending"
+
+
+def repo_root() -> Path:
+    """The repository the book documents: where the ``softgrasp`` package was imported from."""
+    from softgrasp import runner
+
+    return runner.ROOT
+
+
+def read_csv(path) -> list[dict]:
+    with open(path, newline="", encoding="utf-8") as f:
+        return list(csv.DictReader(f))
+
+
+def ledger(figures_csv=None, notebooks_dir=None) -> list[dict]:
+    """The ledger's rows with their derived ``status`` (one of :data:`KINDS` or :data:`PENDING`)."""
+    from softgrasp import runner
+
+    root = repo_root()
+    notebooks_dir = Path(notebooks_dir or root / "notebooks")
+    listed = set(runner.read_index(notebooks_dir / runner.INDEX_NAME))
+    rows = []
+    for row in read_csv(figures_csv or root / "data" / "paper" / "figures.csv"):
+        kind, chapter = row["kind"].strip(), row["chapter"].strip()
+        if kind not in KINDS:
+            raise ValueError(f"figures.csv: {row['item']}: kind must be one of {', '.join(KINDS)}, got {kind!r}")
+        if kind == "not reproducible":
+            status = kind
+        elif chapter and chapter in listed and (notebooks_dir / f"{chapter}.md").is_file():
+            status = kind
+        else:
+            status = PENDING
+        rows.append({**row, "kind": kind, "chapter": chapter, "status": status})
+    return rows
+
+
+def _cell(text: str) -> str:
+    return " ".join(str(text).split()).replace("|", "\\|")
+
+
+def ledger_markdown(rows) -> str:
+    lines = ["| item | what it shows | chapter | status | note |", "|---|---|---|---|---|"]
+    for r in rows:
+        if r["status"] == PENDING:
+            chapter = f"`{r['chapter']}` (not in the book yet)" if r["chapter"] else "none"
+            status = f"**pending** (will be {r['kind']})"
+        else:
+            chapter = f"{{doc}}`/notebooks/{r['chapter']}`" if r["chapter"] else "-"
+            status = r["status"]
+        lines.append(f"| {_cell(r['item'])} | {_cell(r['shows'])} | {chapter} | {status} | {_cell(r['why'])} |")
+    counts = {k: sum(r["status"] == k for r in rows) for k in (*KINDS, PENDING)}
+    summary = ", ".join(f"{n} {k}" for k, n in counts.items() if n)
+    return "\n".join(lines) + f"\n\n{len(rows)} rows: {summary}.\n"
+
+
+def assumptions_markdown(path=None) -> str:
+    rows = read_csv(path or repo_root() / "data" / "paper" / "assumptions.csv")
+    lines = ["| topic | assumption | where | source |", "|---|---|---|---|"]
+    for r in rows:
+        keys = [k.strip() for k in r["cite"].split(";") if k.strip()]
+        cite = f" {{cite:p}}`{','.join(keys)}`" if keys else ""
+        where = ", ".join(f"`{w.strip()}`" for w in r["where"].split(";") if w.strip())
+        lines.append(f"| {_cell(r['topic'])} | {_cell(r['assumption'])} | {where} | {_cell(r['source'])}{cite} |")
+    return "\n".join(lines) + "\n"
+
+
+def _directive(render):
+    from docutils import nodes
+    from docutils.statemachine import StringList
+    from sphinx.util.docutils import SphinxDirective
+
+    class Table(SphinxDirective):
+        has_content = False
+
+        def run(self):
+            root = repo_root()
+            for dep in ("data/paper/figures.csv", "data/paper/assumptions.csv", "notebooks/index.txt"):
+                self.env.note_dependency(str(root / dep))
+            container = nodes.container(classes=["sg-generated-table"])
+            text = render()
+            self.state.nested_parse(StringList(text.splitlines(), source=self.get_source_info()[0]),
+                                    self.content_offset, container)
+            return [container]
+
+    return Table
+
+
+def setup(app):
+    app.add_directive("sg-ledger", _directive(lambda: ledger_markdown(ledger())))
+    app.add_directive("sg-assumptions", _directive(assumptions_markdown))
+    return {"version": "1.0", "parallel_read_safe": True, "parallel_write_safe": True}

@@ -1,0 +1,96 @@
+"""``softgrasp explore``: serve the live grasp explorer (:mod:`softgrasp.explore`) with Voila.
+
+Voila runs a one-cell notebook (``Explorer().show()``, written to a temporary folder) on
+127.0.0.1, on a free port or ``--port``, and renders only its widgets. The command prints the
+address and runs until Ctrl-C, which stops Voila and its kernel and removes the folder.
+"""
+
+from __future__ import annotations
+
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+HOST = "127.0.0.1"
+NOTEBOOK = "grasp_explorer.ipynb"
+CELL = "from softgrasp.explore import Explorer\n\nExplorer().show()\n"
+
+
+def register(subparsers) -> None:
+    """Add ``explore`` to the ``softgrasp`` command line."""
+    p = subparsers.add_parser(
+        "explore", help="serve the live grasp explorer with Voila on 127.0.0.1",
+        description="Serve the grasp explorer (contacts, object, friction; eta, epsilon, minimum grasp force, "
+                    "finger pressure; the GA's optimum) with Voila on 127.0.0.1. Ctrl-C stops it.")
+    p.add_argument("--port", type=int, default=0, metavar="N",
+                   help="port to serve on (1-65535; default: a free port)")
+    p.set_defaults(func=_run)
+
+
+def free_port(host: str = HOST) -> int:
+    """A port nobody listens on right now (the OS's choice)."""
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.bind((host, 0))
+        return s.getsockname()[1]
+
+
+def write_notebook(folder) -> Path:
+    """The explorer's one-cell notebook in ``folder``."""
+    import nbformat
+
+    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(CELL)])
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    path = Path(folder) / NOTEBOOK
+    nbformat.write(nb, path)
+    return path
+
+
+def voila_command(notebook, port: int) -> list[str]:
+    """The Voila command line that serves ``notebook`` on ``HOST:port`` without opening a browser."""
+    return [sys.executable, "-m", "voila", str(notebook), f"--port={port}", f"--Voila.ip={HOST}", "--no-browser",
+            "--show_tracebacks=False", "--theme=light"]
+
+
+def _run(args) -> int:
+    from softgrasp.cli import fail
+
+    if args.port and not 1 <= args.port <= 65535:
+        fail(f"--port must be in [1, 65535], got {args.port}")
+    port = args.port or free_port()
+    folder = Path(tempfile.mkdtemp(prefix="softgrasp-explore-"))
+    notebook = write_notebook(folder)
+    # Voila in its own session: Ctrl-C reaches this process only, which then stops Voila cleanly.
+    log = open(folder / "voila.log", "w")
+    proc = subprocess.Popen(voila_command(notebook, port), cwd=folder, start_new_session=True,
+                            stdout=log, stderr=subprocess.STDOUT)
+    sys.stdout.write(f"softgrasp explore: serving the grasp explorer at http://{HOST}:{port}/ (Ctrl-C stops it)\n")
+    sys.stdout.flush()
+    previous = signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt()))
+    try:
+        proc.wait()
+        last = (folder / "voila.log").read_text(errors="replace").strip().splitlines()[-1:] or [""]
+        sys.stderr.write(f"softgrasp: error: voila stopped (exit status {proc.returncode}): {last[0]}\n")
+        return 1
+    except KeyboardInterrupt:
+        sys.stdout.write("softgrasp explore: stopping\n")
+        return 0
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+        stop(proc)
+        log.close()
+        shutil.rmtree(folder, ignore_errors=True)
+
+
+def stop(proc: subprocess.Popen, timeout: float = 10.0) -> None:
+    """Stop a server process (SIGTERM, then SIGKILL after ``timeout`` s) and reap it."""
+    if proc.poll() is None:
+        proc.terminate()
+        try:
+            proc.wait(timeout)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
