@@ -1,7 +1,8 @@
 """Generated results with their provenance, written atomically.
 
 Each chapter notebook ends with :func:`save_chapter`: one JSON file per chapter
-in ``results_dir`` holding the parameters it ran with, the library versions and
+in ``results_dir`` holding the parameters it ran with (read from the chapter's
+``parameters`` cell and its namespace, not retyped), the library versions and
 one entry per paper claim it checks (our value, tolerance, verdict). The
 scorecard page reads these files beside ``data/paper/claims.csv``.
 
@@ -26,13 +27,14 @@ VERDICTS = ("reproduced", "differs", "not reproducible")
 _LIBS = ("numpy", "scipy", "deap", "matplotlib")
 
 
-def _jsonable(obj):
+def jsonable(obj):
+    """``obj`` with numpy values, tuples and paths made JSON-ready (non-finite floats as null / "inf" / "-inf")."""
     if isinstance(obj, dict):
-        return {str(k): _jsonable(v) for k, v in obj.items()}
+        return {str(k): jsonable(v) for k, v in obj.items()}
     if isinstance(obj, (list, tuple)):
-        return [_jsonable(v) for v in obj]
+        return [jsonable(v) for v in obj]
     if isinstance(obj, np.ndarray):
-        return _jsonable(obj.tolist())
+        return jsonable(obj.tolist())
     if isinstance(obj, np.generic):
         return obj.item()
     if isinstance(obj, float) and not np.isfinite(obj):
@@ -77,7 +79,7 @@ def write_text_atomic(path, text: str) -> Path:
 
 def write_json_atomic(path, obj) -> Path:
     """Serialise ``obj`` (numpy values allowed) as indented JSON, atomically."""
-    return write_text_atomic(path, json.dumps(_jsonable(obj), indent=2, sort_keys=False) + "\n")
+    return write_text_atomic(path, json.dumps(jsonable(obj), indent=2, sort_keys=False) + "\n")
 
 
 def provenance(parameters: dict | None = None) -> dict:
@@ -106,8 +108,42 @@ def compare(claim_id: str, ours: float, paper: float, rel_tol: float, note: str 
                  f"relative {rel_tol:g}", note, unit)
 
 
-def save_chapter(chapter: str, claims: list[dict], parameters: dict, results_dir, extra: dict | None = None) -> Path:
-    """Write ``<results_dir>/<chapter>.json`` with provenance, claims and any extra results."""
+NOT_RECORDED = ("results_dir",)
+"""Parameters a result file does not record: where it is written is no input of the computation."""
+
+
+def chapter_parameters(chapter: str, namespace: dict, source=None) -> dict:
+    """The chapter's parameters as it ran: each name of its ``parameters`` cell, its value in ``namespace``.
+
+    The names are read from the chapter's MyST source (``source``, default
+    ``<chapter>.md`` in the working directory, where the runner and Jupyter run a
+    chapter) by :func:`softgrasp.chapter.declared_parameters`; the values are those in
+    ``namespace`` (the chapter's ``globals()``), so papermill's injected values
+    override the defaults and a new parameter cannot go unrecorded. Names in
+    :data:`NOT_RECORDED` are left out.
+    """
+    from softgrasp.chapter import declared_parameters, source_path
+
+    path = Path(source) if source is not None else source_path(Path.cwd(), chapter)
+    if not path.is_file():
+        raise FileNotFoundError(f"source must be the chapter's MyST file, got {path} (no such file)")
+    names = [n for n in declared_parameters(path) if n not in NOT_RECORDED]
+    missing = [n for n in names if n not in namespace]
+    if missing:
+        raise ValueError(f"namespace must define every parameter of {path.name}, missing {', '.join(missing)}")
+    return {n: namespace[n] for n in names}
+
+
+def save_chapter(chapter: str, claims: list[dict], results_dir, namespace: dict | None,
+                 extra: dict | None = None, source=None) -> Path:
+    """Write ``<results_dir>/<chapter>.json``: provenance, claims and any ``extra`` results.
+
+    A chapter passes its ``globals()`` as ``namespace``; the parameters recorded are
+    :func:`chapter_parameters` (its ``parameters`` cell's names, with the values it
+    ran with). ``namespace=None`` records no parameters (a result written outside a
+    chapter, e.g. in a test).
+    """
+    parameters = {} if namespace is None else chapter_parameters(chapter, namespace, source)
     doc = {"chapter": chapter, "provenance": provenance(parameters), "claims": list(claims)}
     if extra:
         doc["results"] = extra

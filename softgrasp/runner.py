@@ -7,7 +7,9 @@ format, as in QuantEcon's lectures), so that a change to a chapter reads as a
 diff; no ``.ipynb`` source is kept. :func:`run` converts each listed chapter
 with jupytext's API and executes it with papermill (kernel ``python3``, working
 directory = the notebooks folder) into ``<output>/<stem>.ipynb``, the executed
-notebook Jupyter Book renders, passing every notebook the same two parameters:
+notebook Jupyter Book renders, passing every notebook the same two parameters
+(the chapter records all its parameters, as run, through
+:func:`softgrasp.results.save_chapter`):
 
 - ``quick``: ``True`` for the reduced settings of tests and CI, ``False`` for
   the full settings the committed results and the book are made with;
@@ -23,8 +25,8 @@ rename: a failed notebook leaves no half-written output. A failure stops the
 run with :class:`NotebookFailed`, whose message names the notebook and the
 failing cell.
 
-Command line: ``softgrasp run-notebooks`` or ``python -m softgrasp.runner``
-(same flags, see :mod:`softgrasp.cli.book`).
+Command line: ``softgrasp run-notebooks`` (see :mod:`softgrasp.cli.book`); this
+module knows nothing of the command line.
 """
 
 from __future__ import annotations
@@ -32,6 +34,8 @@ from __future__ import annotations
 import os
 import re
 from pathlib import Path
+
+from softgrasp.chapter import SOURCE_SUFFIX, declared_parameters, read_source, source_path
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS_DIR = ROOT / "notebooks"
@@ -41,8 +45,6 @@ QUICK_RESULTS_DIR = ROOT / "build" / "results-quick"
 INDEX_NAME = "index.txt"
 KERNEL = "python3"
 REQUIRED_PARAMETERS = ("quick", "results_dir")
-SOURCE_SUFFIX = ".md"
-"""Chapters are MyST Markdown notebooks (jupytext)."""
 
 _STEM = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]*")
 
@@ -128,31 +130,6 @@ def write_toc(names: list[str], toc_path, output_dir) -> Path:
     prefix = Path(os.path.relpath(Path(output_dir).resolve(), toc_path.parent)).as_posix()
     write_text_atomic(toc_path, toc_yaml(names, prefix))
     return toc_path
-
-
-def read_source(notebook):
-    """The chapter ``notebook`` (a MyST Markdown file) as an ``nbformat`` notebook, through jupytext."""
-    import jupytext
-
-    return jupytext.read(str(notebook))
-
-
-def source_path(notebooks_dir, name: str) -> Path:
-    """Where the chapter ``name`` lives: ``<notebooks_dir>/<name>.md``."""
-    return Path(notebooks_dir) / f"{name}{SOURCE_SUFFIX}"
-
-
-def declared_parameters(notebook) -> dict:
-    """The names the chapter's cell tagged ``parameters`` defines, with papermill's description of each."""
-    import tempfile
-
-    import nbformat
-    import papermill
-
-    with tempfile.TemporaryDirectory() as tmp:
-        path = Path(tmp) / f"{Path(notebook).stem}.ipynb"
-        nbformat.write(read_source(notebook), path)
-        return papermill.inspect_notebook(str(path))
 
 
 def check_parameters(notebook: Path) -> None:
@@ -278,16 +255,3 @@ def run(only=None, quick: bool = False, output_dir=None, results_dir=None, noteb
         done.append(execute(source_path(notebooks_dir, name), output_dir / f"{name}.ipynb",
                             parameters, cwd=notebooks_dir, progress=progress))
     return done
-
-
-def main(argv=None) -> int:
-    """``python -m softgrasp.runner [flags]``: the same as ``softgrasp run-notebooks [flags]``."""
-    import sys
-
-    from softgrasp.cli import main as cli_main
-
-    return cli_main(["run-notebooks", *(sys.argv[1:] if argv is None else argv)])
-
-
-if __name__ == "__main__":  # pragma: no cover
-    raise SystemExit(main())

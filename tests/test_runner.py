@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
 
@@ -110,11 +111,46 @@ def test_unknown_only_exits_2_naming_the_flag_and_the_valid_names(capsys):
         assert name in err
 
 
-def test_python_m_runner_is_the_same_command():
-    proc = subprocess.run([sys.executable, "-m", "softgrasp.runner", "--only", "no_such_chapter"],
-                          capture_output=True, text=True)
-    assert proc.returncode == 2
-    assert "--only" in proc.stderr and "scorecard" in proc.stderr
+def test_the_runner_does_not_depend_on_the_command_line():
+    code = "import sys, softgrasp.runner; print('softgrasp.cli' in sys.modules)"
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert proc.stdout.strip() == "False"
+    assert not hasattr(runner, "main")
+
+
+def test_a_chapter_records_the_parameters_it_ran_with(book):
+    """Every name of the parameters cell, papermill's injected values over the defaults; not results_dir."""
+    _notebook(book["notebooks"] / "saved.md", "from softgrasp import results\nseeds = 2 if quick else seeds",
+              "results.save_chapter('saved', [], results_dir, globals(), extra={'x': 1})",
+              parameters='radius_mm = 54.0  # mm\nseeds = 10\nquick = False\nresults_dir = "results"')
+    (book["notebooks"] / "index.txt").write_text("saved\n")
+    _run(book, quick=True)
+    doc = json.loads((book["results"] / "saved.json").read_text())
+    assert doc["provenance"]["parameters"] == {"radius_mm": 54.0, "seeds": 2, "quick": True}
+    assert doc["results"] == {"x": 1}
+
+
+def test_chapter_parameters_name_what_is_missing(tmp_path):
+    from softgrasp import results
+
+    _notebook(tmp_path / "ch.md", parameters="a = 1\nb = [1, 2]\nquick = False\nresults_dir = 'r'")
+    src = tmp_path / "ch.md"
+    assert results.chapter_parameters("ch", {"a": 3, "b": [1], "quick": True, "x": 0}, src) == {
+        "a": 3, "b": [1], "quick": True}
+    with pytest.raises(ValueError, match="missing b"):
+        results.chapter_parameters("ch", {"a": 3, "quick": True}, src)
+    with pytest.raises(FileNotFoundError, match="source must be"):
+        results.chapter_parameters("ch", {}, tmp_path / "nowhere.md")
+    results.save_chapter("plain", [], tmp_path / "res", None)  # outside a chapter: nothing to record
+    assert json.loads((tmp_path / "res" / "plain.json").read_text())["provenance"]["parameters"] == {}
+
+
+def test_every_chapter_saves_its_parameters_from_its_namespace():
+    for name in runner.read_index(runner.NOTEBOOKS_DIR / runner.INDEX_NAME):
+        code = "\n".join(c.source for c in runner.read_source(runner.source_path(runner.NOTEBOOKS_DIR, name)).cells
+                         if c.cell_type == "code")
+        if "save_chapter" in code:
+            assert re.search(rf'save_chapter\(\s*"{name}", claims, results_dir, globals\(\)', code), name
 
 
 def test_missing_notebook_fails_before_anything_runs(book):

@@ -6,6 +6,7 @@ import pytest
 
 from softgrasp import paper, scorecard
 from softgrasp.results import claim, compare, save_chapter
+from softgrasp.verdict import VERDICTS
 
 
 @pytest.fixture
@@ -17,8 +18,7 @@ def test_every_claim_is_pending_without_results(tmp_path, claims):
     table = scorecard.rows(claims, {})
     assert [r["id"] for r in table] == [c["id"] for c in claims]
     assert {r["verdict"] for r in table} == {"pending"}
-    assert scorecard.counts(table) == {"reproduced": 0, "differs": 0, "not reproducible": 0,
-                                       "pending": len(claims)}
+    assert scorecard.counts(table) == {v: 0 for v in VERDICTS if v != "pending"} | {"pending": len(claims)}
     page = scorecard.render(tmp_path / "no-results-yet", claims)
     assert page.count("<tr>") == len(claims) + 3  # counts table (2 rows), header, one per claim
     assert page.count(">pending</td>") == len(claims)
@@ -28,9 +28,9 @@ def test_verdicts_come_from_the_chapter_results(tmp_path, claims):
     save_chapter("table2_optimal_grasp", [
         compare("t2-alpha", 91.7, 91.65, 1e-3, note="GA, paper settings", unit="deg"),
         claim("eta-range", 5.03e-3, "differs", "exact", note="eta scales as A^3 <here>"),
-    ], {"quick": False}, tmp_path)
+    ], tmp_path, None)
     save_chapter("fig13_fatigue", [claim("fatigue-bends-more", "larger", "not reproducible", "-",
-                                         note="simulated")], {"quick": False}, tmp_path)
+                                         note="simulated")], tmp_path, None)
     table = {r["id"]: r for r in scorecard.rows(claims, scorecard.load_results(tmp_path))}
     assert table["t2-alpha"]["verdict"] == "reproduced"
     assert table["t2-alpha"]["reported_by"] == "table2_optimal_grasp"
@@ -49,7 +49,11 @@ def test_verdicts_come_from_the_chapter_results(tmp_path, claims):
 
 
 def test_quick_results_are_flagged(tmp_path, claims):
-    save_chapter("table2_optimal_grasp", [compare("t2-alpha", 91.65, 91.65, 1e-3)], {"quick": True}, tmp_path)
+    source = tmp_path / "table2_optimal_grasp.md"
+    source.write_text("```{code-cell}\n:tags: [parameters]\n\nquick = False\nresults_dir = 'r'\n```\n")
+    save_chapter("table2_optimal_grasp", [compare("t2-alpha", 91.65, 91.65, 1e-3)], tmp_path / "res",
+                 {"quick": True, "results_dir": "r"}, source=source)
+    tmp_path = tmp_path / "res"
     page = scorecard.render(tmp_path, claims)
     assert "Quick run" in page and "(quick run)" in page
 
@@ -58,8 +62,8 @@ def test_the_claims_own_chapter_wins_and_strays_are_listed(tmp_path):
     claims = [{"id": "c1", "statement": "s", "paper_value": "1", "unit": "-", "source": "Table 2",
                "chapter": "right"}]
     save_chapter("other", [claim("c1", 2.0, "differs", "t"), claim("typo", 1.0, "reproduced", "t")],
-                 {}, tmp_path)
-    save_chapter("right", [claim("c1", 1.0, "reproduced", "t")], {}, tmp_path)
+                 tmp_path, None)
+    save_chapter("right", [claim("c1", 1.0, "reproduced", "t")], tmp_path, None)
     results = scorecard.load_results(tmp_path)
     (row,) = scorecard.rows(claims, results)
     assert row["verdict"] == "reproduced" and row["reported_by"] == "right"
@@ -69,13 +73,12 @@ def test_the_claims_own_chapter_wins_and_strays_are_listed(tmp_path):
 
 
 def test_every_verdict_has_its_colour_on_the_page(tmp_path):
-    from softgrasp.verdict import VERDICTS
     from softgrasp.viz.tables import VERDICT_COLOURS
 
     claims = [{"id": f"c{i}", "statement": "s", "paper_value": "1", "unit": "-", "source": "Table 2",
                "chapter": "ch"} for i in range(len(VERDICTS))]
     save_chapter("ch", [dict(id=f"c{i}", our_value=1.0, unit="", tolerance="t", verdict=v, note="")
-                        for i, v in enumerate(VERDICTS)], {}, tmp_path)
+                        for i, v in enumerate(VERDICTS)], tmp_path, None)
     page = scorecard.render(tmp_path, claims)
     for v in VERDICTS:
         fg, bg = VERDICT_COLOURS[v]

@@ -3,8 +3,10 @@
 Each sub-command lives in the module of its idea and registers itself through
 ``register(subparsers)``: :mod:`softgrasp.cli.grasp` (``optimize``, ``quality``),
 :mod:`softgrasp.cli.finger` (``finger``, ``pressure``), :mod:`softgrasp.cli.book`
-(``run-notebooks``). Units at this edge are the paper's: mm, g, degrees, kPa;
-everything is converted to SI before it reaches the package.
+(``run-notebooks``). A new sub-command
+module adds one import line and one ``register`` line in :func:`build_parser`.
+Units at this edge are the paper's: mm, g, degrees, kPa; everything is converted
+to SI before it reaches the package.
 
 Bad input exits with status 2 and one line on stderr naming the flag and the
 allowed range (argparse's own multi-line usage dump is replaced by that line).
@@ -13,11 +15,8 @@ allowed range (argparse's own multi-line usage dump is replaced by that line).
 from __future__ import annotations
 
 import argparse
-import importlib
 import json
 import sys
-
-_MODULES = ("grasp", "finger", "book")
 
 
 class ArgumentParser(argparse.ArgumentParser):
@@ -36,24 +35,21 @@ def fail(message: str) -> None:
 def emit(payload: dict, as_json: bool, lines: list[str]) -> None:
     """Print ``payload`` as one JSON object, or ``lines`` for a person."""
     if as_json:
-        from softgrasp.results import _jsonable
+        from softgrasp.results import jsonable
 
-        sys.stdout.write(json.dumps(_jsonable(payload)) + "\n")
+        sys.stdout.write(json.dumps(jsonable(payload)) + "\n")
     else:
         sys.stdout.write("\n".join(lines) + "\n")
 
 
 def build_parser() -> ArgumentParser:
     parser = ArgumentParser(prog="softgrasp", description=__doc__.splitlines()[0])
+    from softgrasp.cli import book, finger, grasp  # one import per sub-command module
+
     sub = parser.add_subparsers(dest="command", required=True, parser_class=ArgumentParser)
-    for name in _MODULES:
-        try:
-            module = importlib.import_module(f"softgrasp.cli.{name}")
-        except ModuleNotFoundError as exc:  # a sub-command module not written yet
-            if exc.name != f"softgrasp.cli.{name}":
-                raise
-            continue
-        module.register(sub)
+    grasp.register(sub)
+    finger.register(sub)
+    book.register(sub)
     return parser
 
 
