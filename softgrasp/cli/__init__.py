@@ -3,7 +3,7 @@
 Each sub-command lives in the module of its idea and registers itself through
 ``register(subparsers)``: :mod:`softgrasp.cli.grasp` (``optimize``, ``quality``),
 :mod:`softgrasp.cli.finger` (``finger``, ``pressure``), :mod:`softgrasp.cli.book`
-(``run-notebooks``). A new sub-command
+(``run-notebooks``), :mod:`softgrasp.cli.explore` (``explore``). A new sub-command
 module adds one import line and one ``register`` line in :func:`build_parser`.
 Units at this edge are the paper's: mm, g, degrees, kPa; everything is converted
 to SI before it reaches the package.
@@ -44,12 +44,13 @@ def emit(payload: dict, as_json: bool, lines: list[str]) -> None:
 
 def build_parser() -> ArgumentParser:
     parser = ArgumentParser(prog="softgrasp", description=__doc__.splitlines()[0])
-    from softgrasp.cli import book, finger, grasp  # one import per sub-command module
+    from softgrasp.cli import book, explore, finger, grasp  # one import per sub-command module
 
     sub = parser.add_subparsers(dest="command", required=True, parser_class=ArgumentParser)
     grasp.register(sub)
     finger.register(sub)
     book.register(sub)
+    explore.register(sub)
     return parser
 
 
