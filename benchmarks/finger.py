@@ -11,7 +11,7 @@
    ``scipy.optimize.brentq`` on the forward contact-force model (on a subset of
    the queries; its time per query is what is compared).
 
-Target (issue 3): a batched inverse solve under 50 microseconds per query.
+Target (the finger model, softgrasp.finger): a batched inverse solve under 50 microseconds per query.
 
     python benchmarks/finger.py [--grid 100] [--queries 10000] [--baseline 300] [--repeat 5]
 """
@@ -25,7 +25,8 @@ import time
 import numpy as np
 from scipy.optimize import brentq
 
-from softgrasp.finger import FingerGeometry, FingerModel, finger_model
+from softgrasp.finger import FingerModel, finger_model
+from softgrasp.geometry import FingerGeometry
 
 R = 0.054
 TARGET_US = 50.0

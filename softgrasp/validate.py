@@ -13,7 +13,8 @@ import math
 import numpy as np
 
 
-def _fmt(value) -> str:
+def fmt(value) -> str:
+    """``value`` for an error message: ``%g`` for a number, a short numpy print for an array, ``repr`` otherwise."""
     arr = np.asarray(value)
     if arr.ndim == 0:
         return f"{arr.item():g}" if np.issubdtype(arr.dtype, np.number) else repr(value)
@@ -27,7 +28,7 @@ def finite(name: str, value) -> np.ndarray:
     except (TypeError, ValueError):
         raise ValueError(f"{name} must be a finite number, got {value!r}") from None
     if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} must be finite, got {_fmt(value)}")
+        raise ValueError(f"{name} must be finite, got {fmt(value)}")
     return arr
 
 
@@ -35,7 +36,7 @@ def positive(name: str, value) -> np.ndarray:
     """``value > 0`` (elementwise)."""
     arr = finite(name, value)
     if np.any(arr <= 0):
-        raise ValueError(f"{name} must be > 0, got {_fmt(value)}")
+        raise ValueError(f"{name} must be > 0, got {fmt(value)}")
     return arr
 
 
@@ -43,7 +44,7 @@ def nonnegative(name: str, value) -> np.ndarray:
     """``value >= 0`` (elementwise)."""
     arr = finite(name, value)
     if np.any(arr < 0):
-        raise ValueError(f"{name} must be >= 0, got {_fmt(value)}")
+        raise ValueError(f"{name} must be >= 0, got {fmt(value)}")
     return arr
 
 
@@ -52,7 +53,7 @@ def in_range(name: str, value, lo: float, hi: float, unit: str = "") -> np.ndarr
     arr = finite(name, value)
     if np.any(arr < lo) or np.any(arr > hi):
         u = f" {unit}" if unit else ""
-        raise ValueError(f"{name} must be in [{lo:g}, {hi:g}]{u}, got {_fmt(value)}")
+        raise ValueError(f"{name} must be in [{lo:g}, {hi:g}]{u}, got {fmt(value)}")
     return arr
 
 

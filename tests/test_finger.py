@@ -8,9 +8,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from matplotlib.path import Path
 
-from softgrasp import kinematics
+from softgrasp import aging, kinematics
 from softgrasp import material as M
-from softgrasp.finger import CHANNELS, FingerGeometry, FingerModel, Profile, finger_model
+from softgrasp.finger import FingerModel, finger_model
+from softgrasp.geometry import CHANNELS, FingerGeometry, Profile
 
 channels = st.sampled_from(CHANNELS)
 silicones = st.sampled_from(M.SILICONES)
@@ -132,7 +133,7 @@ def test_softer_material_bends_more(f, channel):
     m = finger_model("paper", channel)
     P = f * 80e3
     th = float(m.bending_angle(P))
-    for softer in (m.with_material(M.preset("paper").scaled(0.7)), m.damaged(0.1), m.mullins_softened(80e3)):
+    for softer in (m.with_material(M.preset("paper").scaled(0.7)), aging.damaged(m, 0.1), aging.mullins_softened(m, 80e3)):
         assert float(softer.bending_angle(P)) > th
     eco = finger_model("ecoflex-00-30", channel)
     P2 = min(P, eco.max_pressure)
@@ -141,10 +142,10 @@ def test_softer_material_bends_more(f, channel):
 
 def test_mullins_and_fatigue_damage_grow_with_their_causes(paper):
     P = 30e3
-    angles = [float(paper.mullins_softened(p).bending_angle(P)) for p in (10e3, 30e3, 80e3)]
+    angles = [float(aging.mullins_softened(paper, p).bending_angle(P)) for p in (10e3, 30e3, 80e3)]
     assert float(paper.bending_angle(P)) < angles[0] < angles[1] < angles[2]
-    life = float(paper.fatigue_life(80e3))
-    bends = [float(paper.fatigue_damaged(n * life, 80e3).bending_angle(P)) for n in (0.0, 0.3, 1.0)]
+    life = float(aging.fatigue_life(paper, 80e3))
+    bends = [float(aging.fatigue_damaged(paper, n * life, 80e3).bending_angle(P)) for n in (0.0, 0.3, 1.0)]
     assert bends[0] == pytest.approx(float(paper.bending_angle(P))) and bends[0] < bends[1] < bends[2]
 
 
@@ -211,11 +212,11 @@ def test_stress_and_energy(paper):
 
 def test_life_extension_of_a_pressure_reduction(paper):
     b = np.array([1.0, 2.0, 3.0, 4.0, 6.0])
-    ext = paper.life_extension(80e3, 0.1305, b)
+    ext = aging.life_extension(paper, 80e3, 0.1305, b)
     assert np.all(ext > 0) and np.all(np.diff(ext) > 0)
     W1, W0 = paper.top_energy_density(80e3 * 0.8695), paper.top_energy_density(80e3)
     np.testing.assert_allclose(ext, (W1 / W0) ** -b - 1, rtol=1e-12)
-    assert float(paper.life_extension(80e3, 0.0)) == 0.0
+    assert float(aging.life_extension(paper, 80e3, 0.0)) == 0.0
 
 
 # ---------------------------------------------------------------- forces

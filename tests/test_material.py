@@ -1,4 +1,4 @@
-"""The silicone, the strain-limiting layer, Mullins softening and fatigue: physics checks."""
+"""The silicone, the strain-limiting layer, Mullins softening and fatigue: physics checks, and the material interface."""
 
 import math
 
@@ -7,12 +7,14 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from softgrasp import aging as A
 from softgrasp import material as M
+from softgrasp import yeoh as Y
 
 stretch = st.floats(1.0, 3.0)
 coef = st.floats(1e3, 1e6)
 modes = st.sampled_from(M.MODES)
-variants = st.sampled_from(M.VARIANTS)
+variants = st.sampled_from(Y.VARIANTS)
 
 NEO = {  # neo-Hookean nominal stresses along the three tests, 2 C10 (lambda - lambda^-n)
     "uniaxial": lambda lam, c: 2 * c * (lam - lam**-2),
@@ -25,14 +27,14 @@ SMALL_STRAIN_MODULUS = {"uniaxial": 6.0, "planar": 8.0, "equibiaxial": 12.0}  # 
 @settings(max_examples=60, deadline=None)
 @given(lam=stretch, c10=coef, mode=modes)
 def test_yeoh_reduces_to_neo_hookean(lam, c10, mode):
-    for y in (M.Yeoh((c10, 0.0)), M.Yeoh((c10,)), M.neo_hookean(c10), M.Yeoh((c10, 0.0), variant="printed")):
+    for y in (Y.Yeoh((c10, 0.0)), Y.Yeoh((c10,)), Y.neo_hookean(c10), Y.Yeoh((c10, 0.0), variant="printed")):
         assert y.nominal_stress(lam, mode) == pytest.approx(NEO[mode](lam, c10), rel=1e-12, abs=1e-9)
 
 
 @settings(max_examples=60, deadline=None)
 @given(c10=coef, c20=st.floats(-1e4, 1e5), mode=modes, variant=variants)
 def test_small_strain_modulus_is_six_c10(c10, c20, mode, variant):
-    y = M.Yeoh((c10, c20), variant=variant)
+    y = Y.Yeoh((c10, c20), variant=variant)
     if mode == "uniaxial":
         assert y.initial_modulus == pytest.approx(6 * c10, rel=1e-12)
     h = 1e-7  # the initial slope of the nominal stress, by a difference quotient
@@ -43,13 +45,13 @@ def test_small_strain_modulus_is_six_c10(c10, c20, mode, variant):
 @given(mode=modes, variant=variants)
 def test_stress_free_in_the_undeformed_state(mode, variant):
     for m in (M.preset("paper").as_variant(variant), M.preset("ecoflex-00-30"), M.preset("table1-bottom"),
-              M.Yeoh((0.11e6, 0.02e6), bulk_modulus=1e9, variant=variant),
-              M.MullinsSoftened(base=M.preset("paper"), W_max=1e4), M.Damaged(base=M.preset("paper"), D=0.3)):
+              Y.Yeoh((0.11e6, 0.02e6), bulk_modulus=1e9, variant=variant),
+              A.MullinsSoftened(base=M.preset("paper"), W_max=1e4), A.Damaged(base=M.preset("paper"), D=0.3)):
         assert m.nominal_stress(1.0, mode) == 0.0 or abs(float(m.nominal_stress(1.0, mode))) < 1e-6
         assert float(m.energy(1.0, mode)) == pytest.approx(0.0, abs=1e-9)
 
 
-def test_printed_and_correct_eq3_differ_where_expected():
+def test_printed_and_corrected_eq3_differ_where_expected():
     c, p = M.preset("paper"), M.preset("paper").as_variant("printed")
     C10, C20 = 0.11e6, 0.02e6
     # uniaxial at lambda = 2: I1 - 3 = 2, I2 - 3 = 1.25, by hand
@@ -69,7 +71,7 @@ def test_printed_and_correct_eq3_differ_where_expected():
 @settings(max_examples=60, deadline=None)
 @given(lam=st.floats(1.01, 3.0), mode=modes, variant=variants)
 def test_energy_and_stress_are_consistent(lam, mode, variant):
-    y = M.Yeoh((0.11e6, 0.02e6, 300.0), variant=variant)
+    y = Y.Yeoh((0.11e6, 0.02e6, 300.0), variant=variant)
     h = 1e-6
     dW = float(y.energy(lam + h, mode) - y.energy(lam - h, mode)) / (2 * h)
     assert dW == pytest.approx(M.ENERGY_PER_STRESS[mode] * float(y.nominal_stress(lam, mode)), rel=1e-6)
@@ -87,15 +89,15 @@ def test_nearly_incompressible_tends_to_incompressible():
     for mode in M.MODES:
         errs = []
         for K in (1e8, 1e10):
-            comp = M.Yeoh(inc.coefficients, bulk_modulus=K)
+            comp = Y.Yeoh(inc.coefficients, bulk_modulus=K)
             errs.append(np.max(np.abs(comp.nominal_stress(lam, mode) / inc.nominal_stress(lam, mode) - 1)))
             l1, l2, l3 = comp._stretches(lam, mode)
             lateral = comp._cauchy(l1, l2, l3)[1 if mode == "uniaxial" else 2]
             assert np.max(np.abs(lateral)) < 1e-6 * inc.C10  # lateral faces free
         assert errs[1] < errs[0] / 50 and errs[1] < 1e-3  # converges like 1/K
     # a softer bulk modulus changes volume and lowers the stress
-    soft = M.Yeoh(inc.coefficients, bulk_modulus=1e6)
-    assert float(soft._volume_ratio(np.array(2.0), "uniaxial")) > 1.0
+    soft = Y.Yeoh(inc.coefficients, bulk_modulus=1e6)
+    assert float(soft.volume_ratio(np.array(2.0), "uniaxial")) > 1.0
 
 
 def test_linear_elastic_bottom_layer():
@@ -120,7 +122,7 @@ def test_presets_carry_their_numbers_and_sources():
 @given(lam_max=st.floats(1.3, 3.0), r=st.floats(1.2, 5.0), m=st.floats(1e2, 1e5), beta=st.floats(0.0, 1.0))
 def test_ogden_roxburgh_primary_unloading_reloading(lam_max, r, m, beta):
     base = M.preset("ecoflex-00-30")
-    OR = M.OgdenRoxburgh(r=r, m=m, beta=beta)
+    OR = A.OgdenRoxburgh(r=r, m=m, beta=beta)
     up = np.linspace(1.0, lam_max, 21)
     np.testing.assert_allclose(OR.path(base, up), base.nominal_stress(up), rtol=1e-13)  # primary path unchanged
     down = up[::-1]
@@ -138,7 +140,7 @@ def test_ogden_roxburgh_primary_unloading_reloading(lam_max, r, m, beta):
 
 def test_mullins_softened_material():
     base = M.preset("paper")
-    soft = M.MullinsSoftened.from_prestretch(base, 1.5)
+    soft = A.MullinsSoftened.from_prestretch(base, 1.5)
     lam = np.linspace(1.01, 1.49, 20)
     assert np.all(soft.nominal_stress(lam) < base.nominal_stress(lam))
     beyond = np.linspace(1.5, 2.0, 5)
@@ -146,7 +148,7 @@ def test_mullins_softened_material():
     h = 1e-6  # the analytic tangent
     np.testing.assert_allclose(soft.tangent(lam), (soft.nominal_stress(lam + h) - soft.nominal_stress(lam - h)) / (2 * h),
                                rtol=1e-6)
-    more = M.MullinsSoftened.from_prestretch(base, 2.0)
+    more = A.MullinsSoftened.from_prestretch(base, 2.0)
     a, b = more.nominal_stress(lam), soft.nominal_stress(lam)
     assert np.all(a <= b * (1 + 1e-12)) and np.any(a < b)  # a larger pre-stretch softens more (or saturates)
 
@@ -154,16 +156,16 @@ def test_mullins_softened_material():
 @settings(max_examples=50, deadline=None)
 @given(W=st.floats(1.0, 1e6), f=st.floats(0.01, 0.99), b=st.floats(0.5, 8.0))
 def test_fatigue_law_is_monotone(W, f, b):
-    law = M.FatigueLaw(b=b)
+    law = A.FatigueLaw(b=b)
     assert float(law.life(W * f)) > float(law.life(W))  # less energy, longer life
     assert float(law.energy_for_life(law.life(W))) == pytest.approx(W, rel=1e-10)
-    ext = M.life_extension(W * f, W, np.array([b, b + 1.0]))
+    ext = A.life_ratio(W * f, W, np.array([b, b + 1.0])) - 1.0
     assert 0 < ext[0] < ext[1]  # the extension grows with b
-    assert float(M.life_ratio(W * f, W, b)) == pytest.approx(float(law.life(W * f) / law.life(W)), rel=1e-10)
+    assert float(A.life_ratio(W * f, W, b)) == pytest.approx(float(law.life(W * f) / law.life(W)), rel=1e-10)
 
 
 def test_stiffness_loss_and_damaged_material():
-    loss = M.StiffnessLoss()
+    loss = A.StiffnessLoss()
     n = np.linspace(0, 1e6, 11)
     D = loss.damage(n, 1e6)
     assert D[0] == 0 and D[-1] == pytest.approx(0.15) and np.all(np.diff(D) > 0)
@@ -175,19 +177,19 @@ def test_stiffness_loss_and_damaged_material():
 
 
 @pytest.mark.parametrize("make, match", [
-    (lambda: M.Yeoh((0.0, 1.0)), "C10 > 0"),
-    (lambda: M.Yeoh((1e5,), variant="typo"), "variant must be one of"),
-    (lambda: M.Yeoh((1e5,), bulk_modulus=-1.0), "bulk_modulus must be > 0"),
+    (lambda: Y.Yeoh((0.0, 1.0)), "C10 > 0"),
+    (lambda: Y.Yeoh((1e5,), variant="typo"), "variant must be one of"),
+    (lambda: Y.Yeoh((1e5,), bulk_modulus=-1.0), "bulk_modulus must be > 0"),
     (lambda: M.preset("paper").nominal_stress(0.0), "stretch must be > 0"),
     (lambda: M.preset("paper").nominal_stress(float("nan")), "stretch must be finite"),
     (lambda: M.preset("paper").nominal_stress(1.2, "shear"), "mode must be one of"),
     (lambda: M.LinearElastic(E=1e9, nu=0.6), "nu must be in"),
-    (lambda: M.OgdenRoxburgh(r=1.0), "r must be in"),
-    (lambda: M.OgdenRoxburgh(m=0.0), "m must be > 0"),
-    (lambda: M.FatigueLaw(b=0.0), "b must be > 0"),
-    (lambda: M.FatigueLaw().life(0.0), "W must be > 0"),
-    (lambda: M.Damaged(base=M.preset("paper"), D=1.0), "D must be in"),
-    (lambda: M.StiffnessLoss(loss_at_failure=1.5), "loss_at_failure must be in"),
+    (lambda: A.OgdenRoxburgh(r=1.0), "r must be in"),
+    (lambda: A.OgdenRoxburgh(m=0.0), "m must be > 0"),
+    (lambda: A.FatigueLaw(b=0.0), "b must be > 0"),
+    (lambda: A.FatigueLaw().life(0.0), "W must be > 0"),
+    (lambda: A.Damaged(base=M.preset("paper"), D=1.0), "D must be in"),
+    (lambda: A.StiffnessLoss(loss_at_failure=1.5), "loss_at_failure must be in"),
 ])
 def test_bad_input(make, match):
     with pytest.raises(ValueError, match=match):
@@ -197,7 +199,7 @@ def test_bad_input(make, match):
 def test_no_nan_anywhere_in_range():
     lam = np.linspace(0.5, 3.0, 51)
     for m in (M.preset("paper"), M.preset("paper").as_variant("printed"), M.preset("ecoflex-00-30"),
-              M.MullinsSoftened.from_prestretch(M.preset("paper"), 2.0)):
+              A.MullinsSoftened.from_prestretch(M.preset("paper"), 2.0)):
         for mode in M.MODES:
             assert np.all(np.isfinite(m.nominal_stress(lam, mode))) and np.all(np.isfinite(m.tangent(lam, mode)))
     assert math.isfinite(M.preset("paper").initial_modulus)

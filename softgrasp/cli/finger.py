@@ -1,9 +1,9 @@
 """``softgrasp finger`` and ``softgrasp pressure``: the soft finger's response and the pressure for a contact force.
 
 Units at this edge: pressure in kPa, lengths in mm, angles in degrees, forces in N.
-The finger is :mod:`softgrasp.finger`'s default geometry with the chosen channel and
-top-layer material; ``tip_x_mm`` / ``tip_y_mm`` are the end displacement in the
-frame of Fig. 14a (x along the finger, y perpendicular, towards the bending side).
+The finger is :mod:`softgrasp.finger`'s model of :mod:`softgrasp.geometry`'s default
+geometry with the chosen channel and top-layer material; ``tip_x_mm`` / ``tip_y_mm``
+are the end displacement in the frame of Fig. 14a (x along the finger, y perpendicular, towards the bending side).
 """
 
 from __future__ import annotations
@@ -12,14 +12,14 @@ import math
 
 import numpy as np
 
-from softgrasp import finger, material, validate
+from softgrasp import finger, geometry, material, validate
 from softgrasp.cli import emit
 
 
 def _model_flags(p):
     p.add_argument("--material", choices=material.SILICONES, default="paper",
                    help="top-layer silicone: paper (the paper's Yeoh values, default) or ecoflex-00-30")
-    p.add_argument("--channel", choices=finger.CHANNELS, default="step",
+    p.add_argument("--channel", choices=geometry.CHANNELS, default="step",
                    help="chamber channel shape: step (default), sine or ramp")
     p.add_argument("--json", action="store_true", help="print one JSON object")
 

@@ -1,0 +1,285 @@
+"""The PneuNet finger's geometry, its section quadrature and its meshable mid-plane profile.
+
+A finger (:class:`FingerGeometry`, SI units) of ``length`` x ``width`` x ``height``
+lies on a thin strain-limiting bottom layer (``bottom_thickness``). Above the
+layer, a silicone floor (``floor_thickness``, derived: what is left of the
+height) carries ``n_chambers`` chambers at ``pitch``; each chamber unit is a
+front wall, a cavity and a back wall (``wall_thickness``), under a roof
+(``roof_thickness``), and neighbouring units are separated by a ``gap`` down to
+the floor (half a gap on each side of each unit). The chambered span
+``n_chambers * pitch`` is centred in the length; the rest are solid end caps.
+The ``channel`` sets the cavity's ceiling along each chamber (the paper's
+step-, sine- and ramp-function channels, Section 2.1), with ``xi`` in [0, 1]
+along the cavity:
+
+- ``step``: ``h(xi) = chamber_height`` (rectangular chambers),
+- ``sine``: ``h(xi) = chamber_height sin(pi xi)`` (a half-sine ceiling),
+- ``ramp``: ``h(xi) = chamber_height xi`` (a ceiling rising towards the tip, a vertical back wall).
+
+The roof follows the ceiling at constant thickness. :meth:`FingerGeometry.section_nodes`
+is the quadrature of the length-averaged section that the bending model of
+:mod:`softgrasp.finger` integrates over; :meth:`FingerGeometry.profile` returns the
+longitudinal mid-plane section as polygons (silicone body, cavities, bottom layer)
+for the finite-element chapter (:mod:`softgrasp.fem`) to mesh. The profile uses x
+from base (0) to tip (L) and y up from the bottom face (the roof side is +y, i.e.
+-z of Eq. (5)).
+
+The defaults (100 x 20 x 18 mm, ten 9 mm chambers 12 mm tall, 1.5 mm walls, 2 mm
+roof, 0.1 mm paper-like bottom layer) are a typical PneuNet finger (softgrasp's
+choice: the paper gives no dimensions); with the paper's Yeoh values they bend
+through about 10-32 deg over the paper's 25-80 kPa (Ecoflex 00-30 curls a full turn by 47 kPa).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from softgrasp import validate
+
+CHANNELS = ("step", "sine", "ramp")
+"""Chamber ceiling shapes of Section 2.1: step-, sine- and ramp-function channels."""
+
+N_HEIGHT = 6
+"""Gauss-Legendre nodes per band in height."""
+
+N_ALONG = 12
+"""Gauss-Legendre nodes along a chamber (for the sine and ramp ceilings)."""
+
+_GY, _WY = np.polynomial.legendre.leggauss(N_HEIGHT)
+_GX, _WX = np.polynomial.legendre.leggauss(N_ALONG)
+_XI = 0.5 * (_GX + 1.0)
+_WXI = 0.5 * _WX
+
+
+def _ceiling(channel: str, xi):
+    """Cavity height over ``chamber_height`` at ``xi`` in [0, 1] along the chamber."""
+    xi = np.asarray(xi, dtype=float)
+    if channel == "step":
+        return np.ones_like(xi)
+    if channel == "sine":
+        return np.sin(np.pi * xi)
+    return xi
+
+
+@dataclass(frozen=True)
+class Profile:
+    """Longitudinal mid-plane section of a finger, as polygons (m), for meshing.
+
+    ``body``: the silicone's outer boundary, counter-clockwise, x from base (0) to tip
+    (L), y up from the finger's bottom face; it sits on ``bottom_layer``
+    (``[0, L] x [0, bottom_thickness]``, counter-clockwise). ``cavities``: one
+    counter-clockwise polygon per chamber, strictly inside ``body``; the pressure acts
+    on their boundaries. The feed channel that connects the chambers (it runs through
+    the floor, off the mid-plane) is not drawn.
+    """
+
+    body: np.ndarray
+    cavities: tuple
+    bottom_layer: np.ndarray
+
+    @staticmethod
+    def area(polygon) -> float:
+        """Signed area of a polygon (m^2; > 0 counter-clockwise), by the shoelace formula."""
+        x, y = np.asarray(polygon, dtype=float).T
+        return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
+
+    @property
+    def silicone_area(self) -> float:
+        """Area of silicone in the section (m^2): the body less its cavities."""
+        return self.area(self.body) - sum(self.area(c) for c in self.cavities)
+
+
+@dataclass(frozen=True)
+class FingerGeometry:
+    """A PneuNet finger (all lengths in m). See the module docstring for the layout and the defaults.
+
+    ``height`` is the total height, bottom layer included; the floor under the
+    chambers is what is left, ``height - bottom_thickness - chamber_height - roof_thickness``,
+    and must be positive.
+    """
+
+    length: float = 0.100
+    width: float = 0.020
+    height: float = 0.018
+    n_chambers: int = 10
+    pitch: float = 0.009
+    gap: float = 0.001
+    chamber_height: float = 0.012
+    wall_thickness: float = 0.0015
+    roof_thickness: float = 0.002
+    bottom_thickness: float = 0.0001
+    channel: str = "step"
+
+    def __post_init__(self):
+        for name in ("length", "width", "height", "pitch", "chamber_height", "wall_thickness",
+                     "roof_thickness", "bottom_thickness"):
+            object.__setattr__(self, name, float(validate.positive(name, getattr(self, name))))
+        object.__setattr__(self, "gap", float(validate.nonnegative("gap", self.gap)))
+        object.__setattr__(self, "n_chambers", validate.integer("n_chambers", self.n_chambers, 1))
+        validate.choice("channel", self.channel, CHANNELS)
+        room = self.height - self.bottom_thickness - self.roof_thickness
+        if not self.chamber_height < room:
+            raise ValueError(f"chamber_height must be < height - bottom_thickness - roof_thickness = {room:g} m "
+                             f"(the chamber must fit under the roof, above a floor), got {self.chamber_height:g}")
+        if self.n_chambers * self.pitch > self.length * (1 + 1e-12):
+            raise ValueError(f"pitch must be <= length / n_chambers = {self.length / self.n_chambers:g} m "
+                             f"(the {self.n_chambers} chambers must fit in the length), got {self.pitch:g}")
+        if not self.gap < self.pitch:
+            raise ValueError(f"gap must be < pitch = {self.pitch:g} m, got {self.gap:g}")
+        wmax = min(0.5 * (self.pitch - self.gap), 0.5 * self.width)
+        if not self.wall_thickness < wmax:
+            raise ValueError(f"wall_thickness must be < min((pitch - gap)/2, width/2) = {wmax:g} m "
+                             f"(the chamber needs a cavity), got {self.wall_thickness:g}")
+
+    # derived sizes
+    @property
+    def floor_thickness(self) -> float:
+        """Silicone between the bottom layer and the chambers (m)."""
+        return self.height - self.bottom_thickness - self.chamber_height - self.roof_thickness
+
+    @property
+    def floor_top(self) -> float:
+        """Height of the chambers' floor above the finger's bottom face (m)."""
+        return self.bottom_thickness + self.floor_thickness
+
+    @property
+    def neutral_axis(self) -> float:
+        """Height of the neutral axis: the bottom layer's mid-plane (m)."""
+        return 0.5 * self.bottom_thickness
+
+    @property
+    def cavity_length(self) -> float:
+        """Inner length of a chamber along the finger (m)."""
+        return self.pitch - self.gap - 2.0 * self.wall_thickness
+
+    @property
+    def cavity_width(self) -> float:
+        """Inner width of a chamber (m)."""
+        return self.width - 2.0 * self.wall_thickness
+
+    @property
+    def cap_length(self) -> float:
+        """Length of each solid end cap (m)."""
+        return 0.5 * (self.length - self.n_chambers * self.pitch)
+
+    def cavity_height(self, xi) -> np.ndarray:
+        """Cavity height (m) at ``xi`` in [0, 1] along a chamber (the channel's profile)."""
+        xi = validate.in_range("xi", xi, 0.0, 1.0)
+        return self.chamber_height * _ceiling(self.channel, xi)
+
+    def cavity_area(self) -> float:
+        """Mean cavity cross-section over a chamber (m^2)."""
+        mean = {"step": 1.0, "sine": 2.0 / math.pi, "ramp": 0.5}[self.channel]
+        return self.cavity_width * self.chamber_height * mean
+
+    def pressure_arm(self) -> float:
+        """``m_p`` (m^3): the length-averaged first moment of the cavity sections about the neutral axis.
+
+        Pressure times ``m_p`` is the pressure's bending moment (softgrasp model).
+        """
+        h, d = self.chamber_height, self.floor_top - self.neutral_axis
+        per = {"step": h * d + h * h / 2,  # int_0^1 h (d + h/2) dxi, closed form per channel
+               "sine": 2 * h * d / math.pi + h * h / 4,
+               "ramp": h * d / 2 + h * h / 6}[self.channel]
+        return self.n_chambers * self.cavity_length * self.cavity_width * per / self.length
+
+    def top_fibre(self) -> float:
+        """Largest height of silicone above the neutral axis (m): the outermost fibre."""
+        return self.height - self.neutral_axis
+
+    def with_(self, **changes) -> "FingerGeometry":
+        """A copy with some fields changed (validated again)."""
+        return replace(self, **changes)
+
+    # the section's quadrature (softgrasp model)
+    def _bands(self):
+        """(y0, y1, width * length fraction) of every band of silicone above the bottom layer."""
+        L, w, n = self.length, self.width, self.n_chambers
+        yf, H, tr, tw = self.floor_top, self.height, self.roof_thickness, self.wall_thickness
+        h0, h1 = self.chamber_height * _ceiling(self.channel, np.array([0.0, 1.0]))
+        bands = [(self.bottom_thickness, yf, w),  # floor, the whole length
+                 (yf, H, w * 2 * self.cap_length / L),  # end caps, solid
+                 (yf, yf + h0 + tr, w * n * tw / L),  # front walls
+                 (yf, yf + h1 + tr, w * n * tw / L)]  # back walls
+        frac = n * self.cavity_length / L
+        if self.channel == "step":  # a constant ceiling needs one section
+            xi, wxi = np.array([0.5]), np.array([1.0])
+        else:
+            xi, wxi = _XI, _WXI
+        h = self.chamber_height * _ceiling(self.channel, xi)
+        for hk, wk in zip(h, wxi):
+            bands.append((yf, yf + hk, 2 * tw * frac * wk))  # side walls beside the cavity
+            bands.append((yf + hk, yf + hk + tr, w * frac * wk))  # roof over the cavity
+        return bands
+
+    def section_nodes(self) -> tuple[np.ndarray, np.ndarray]:
+        """Quadrature of the averaged section: heights ``s`` above the neutral axis (m) and weights (m^2).
+
+        ``sum(weights * f(s))`` approximates ``(1/L) int int f(s) b(x, s) ds dx`` over the silicone.
+        """
+        s, wq = [], []
+        yn = self.neutral_axis
+        for y0, y1, bw in self._bands():
+            half = 0.5 * (y1 - y0)
+            s.append(y0 + half * (_GY + 1.0) - yn)
+            wq.append(bw * half * _WY)
+        return np.concatenate(s), np.concatenate(wq)
+
+    # the mid-plane section as polygons
+    def profile(self, n_per_chamber: int = 24) -> Profile:
+        """The longitudinal mid-plane section as polygons (m), see :class:`Profile`.
+
+        ``n_per_chamber`` points sample a curved ceiling (sine); straight ones need none.
+        """
+        n_pts = validate.integer("n_per_chamber", n_per_chamber, 2)
+        L, tb, H = self.length, self.bottom_thickness, self.height
+        yf, tr, tw, hc = self.floor_top, self.roof_thickness, self.wall_thickness, self.chamber_height
+        top = [(0.0, H), (self.cap_length, H)]
+        cavities = []
+        for i in range(self.n_chambers):
+            x0 = self.cap_length + i * self.pitch + 0.5 * self.gap
+            x1 = x0 + self.pitch - self.gap
+            c0, c1 = x0 + tw, x1 - tw
+            if self.gap > 0:
+                top += [(x0 - 0.5 * self.gap, yf), (x0, yf)]
+            if self.channel == "sine":
+                xi = np.linspace(0.0, 1.0, n_pts + 1)
+            else:
+                xi = np.array([0.0, 1.0])
+            xs = c0 + xi * (c1 - c0)
+            hs = hc * _ceiling(self.channel, xi)
+            top += [(x0, yf + hs[0] + tr)] + [(x, yf + h + tr) for x, h in zip(xs, hs)] + [(x1, yf + hs[-1] + tr)]
+            if self.gap > 0:
+                top += [(x1, yf), (x1 + 0.5 * self.gap, yf)]
+            # cavity, counter-clockwise: along the floor, then back under the ceiling
+            ceiling = [(x, yf + h) for x, h in zip(xs[::-1], hs[::-1]) if h > 1e-12 * hc]
+            cavities.append(_clean([(c0, yf), (c1, yf)] + ceiling))
+        top += [(L - self.cap_length, H), (L, H)]
+        body = [(0.0, tb), (L, tb)] + top[::-1]
+        bottom = np.array([(0.0, 0.0), (L, 0.0), (L, tb), (0.0, tb)])
+        return Profile(body=_clean(body), cavities=tuple(cavities), bottom_layer=bottom)
+
+
+def _clean(points) -> np.ndarray:
+    """Drop consecutive duplicate vertices and collinear middles of a closed polygon."""
+    pts = [np.asarray(p, dtype=float) for p in points]
+    out = []
+    for p in pts:
+        if not out or np.hypot(*(p - out[-1])) > 1e-12:
+            out.append(p)
+    if len(out) > 1 and np.hypot(*(out[0] - out[-1])) <= 1e-12:
+        out.pop()
+    keep = []
+    n = len(out)
+    for i in range(n):
+        a, b, c = out[i - 1], out[i], out[(i + 1) % n]
+        cross = (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0])
+        if abs(cross) > 1e-18:
+            keep.append(b)
+    return np.array(keep)
+
+
+__all__ = ["CHANNELS", "N_HEIGHT", "N_ALONG", "Profile", "FingerGeometry"]
