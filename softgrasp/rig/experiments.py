@@ -1,0 +1,196 @@
+"""The simulated experiments of Section 4.3 (Figs. 15b and 16c) and the studies beyond the paper.
+
+- :func:`sphere_setup` / :func:`shape_setup`: the hand built for Table 2's contacts on the
+  54 mm sphere, and the same hand at its optimal pose on a sphere, cylinder or cuboid;
+- :func:`run` runs trials (seeded per trial) at one or more positions, on any executor
+  (:mod:`softgrasp.rig.executor`), and :func:`table` reduces them to the Fig. 15b table:
+  per mass the mean and standard deviation of the recorded minimum pressure over the
+  trials that held, the fraction held, and the mean reduction
+  ``100 (random - optimal) / random`` averaged over the masses where both positions held
+  (softgrasp's reading of "13.05 % lower": the paper does not say how it averaged);
+- :func:`height_scan`: the holding pressure of the centred hand over the object's height
+  in the hand, with eta of the contacts (is the eta-optimal pose the pressure-optimal one?).
+
+Means over held trials only are conditioned on holding: positions that cannot hold drop
+out of the random mean, so the held fractions belong beside every mean.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from softgrasp import grasp, paper, validate
+from softgrasp.rig import executor as ex
+from softgrasp.rig.hand import Hand, Sphere, same_volume_shapes
+from softgrasp.rig.holding import holding_pressure
+from softgrasp.rig.protocol import POSITIONS, Protocol, Setup, run_trial
+
+SHAPES = ("sphere", "cylinder", "cuboid")
+"""Objects of Fig. 16."""
+
+RADIUS = 0.054
+"""The sphere's radius (m): A = 54 mm put into Eq. (18) (Section 4.3; the text also says 45 mm)."""
+
+MOUNT_ANGLE = math.radians(5.0)
+"""Outward tilt of the fingers on the palm (rad): softgrasp's assumption (the paper gives none).
+
+With no tilt the straight fingers clear the 54 mm sphere by only 1.4 mm and any hand
+offset larger than that collides; 5 deg opens the hand by about 9 mm at the tips."""
+
+
+SIZED_GEOMETRY = {"width": 0.040, "height": 0.024, "chamber_height": 0.017}
+"""A stronger finger (FingerGeometry fields, m), **sized, not measured**: 40 mm wide, 24 mm tall, 17 mm chambers.
+
+Chosen so that at Table 2's contacts (with :data:`MOUNT_ANGLE`) it reaches about 3.5 N
+within 100 kPa, enough for the paper's 600 g at mu = 0.5 near the paper's top pressure of
+80 kPa. The default finger (20 x 18 mm) reaches about 0.84 N there and holds only up to about
+150 g."""
+
+FINGERS = ("default", "sized")
+"""Finger choices of the experiments: softgrasp's default finger, or the sized one above."""
+
+
+def make_finger(name: str = "default", material="paper"):
+    """A :class:`softgrasp.finger.FingerModel` by name (:data:`FINGERS`)."""
+    from softgrasp import finger as finger_mod
+
+    validate.choice("finger", name, FINGERS)
+    return finger_mod.finger_model(material, **(SIZED_GEOMETRY if name == "sized" else {}))
+
+
+def table2_angles():
+    """Table 2's contacts ``(alpha, beta)`` (rad)."""
+    a, b = paper.table2()
+    return np.radians(a), np.radians(b)
+
+
+def sphere_setup(finger, protocol: Protocol | None = None, radius: float = RADIUS,
+                 mount_angle: float = MOUNT_ANGLE) -> Setup:
+    """The hand whose fingers touch the sphere at Table 2's contacts, at that (optimal) pose.
+
+    The palm's mounts sit at Table 2's azimuths, tilted out by ``mount_angle`` (rad), at
+    the radius where a finger's tip is tangent to the sphere at Table 2's alpha
+    (:meth:`Hand.for_sphere`).
+    """
+    a, b = table2_angles()
+    h = Hand.for_sphere(finger, radius, float(a[0]), b, mount_angle)
+    return Setup(h, Sphere(radius), h.sphere_pose(radius, float(a[0])), protocol or Protocol(), (a, b))
+
+
+def shape_setup(shape: str, finger, protocol: Protocol | None = None, radius: float = RADIUS,
+                mount_angle: float = MOUNT_ANGLE) -> Setup:
+    """The Table 2 hand on ``shape`` (sphere, cylinder, cuboid) of the sphere's volume, at its optimal pose.
+
+    Sphere: Table 2's contacts. Cylinder and cuboid (upright, proportions of
+    :func:`softgrasp.rig.hand.same_volume_shapes`): centred, contacts at mid-height (the
+    analogue of Table 2's near-equator contacts), the cuboid turned so that its faces
+    face the fingers.
+    """
+    validate.choice("shape", shape, SHAPES)
+    base = sphere_setup(finger, protocol, radius, mount_angle)
+    if shape == "sphere":
+        return base
+    obj = same_volume_shapes(base.obj.volume)[shape]
+    az = np.asarray(base.hand.mount_azimuths)
+    yaw = float(np.angle(np.mean(np.exp(4j * az))) / 4.0) if shape == "cuboid" else 0.0
+    return Setup(base.hand, obj, base.hand.centred_pose(obj, 0.0, yaw), base.protocol, None)
+
+
+def _chunk(setup, position, masses, seed, trials):
+    return [run_trial(setup, position, masses, seed, t) for t in trials]
+
+
+def run(setup: Setup, masses, trials: int, seed: int, positions=("optimal", "random"), pool=None,
+        progress: bool = False, chunk: int = 25) -> dict:
+    """Trials ``0..trials-1`` at each position, on ``pool`` (an executor; default: this process).
+
+    Returns ``{position: [trial dict, ...]}`` (see :func:`softgrasp.rig.protocol.run_trial`).
+    """
+    masses = validate.positive("masses", masses)
+    trials = validate.integer("trials", trials, 1)
+    seed = validate.integer("seed", seed, 0)
+    for p in positions:
+        validate.choice("position", p, POSITIONS)
+    jobs, owner = [], []
+    for p in positions:
+        for s in range(0, trials, chunk):
+            jobs.append((setup, p, masses, seed, list(range(s, min(s + chunk, trials)))))
+            owner.append(p)
+    out = ex.map_ordered(pool or ex.InlineExecutor(), _chunk, jobs, progress, weights=[len(j[-1]) for j in jobs])
+    res = {p: [] for p in positions}
+    for p, part in zip(owner, out):
+        res[p].extend(part)
+    return res
+
+
+def summary(trials: list) -> list[dict]:
+    """Per mass: ``mass_g``, ``mean_kpa``, ``sd_kpa`` (over held trials; ``None`` if none held), ``held_fraction``."""
+    masses = trials[0]["masses"]
+    rows = []
+    for j, m in enumerate(masses):
+        v = np.array([t["recorded"][j] for t in trials if t["recorded"][j] is not None], dtype=float)
+        rows.append({"mass_g": m * 1e3, "mean_kpa": float(v.mean() / 1e3) if len(v) else None,
+                     "sd_kpa": float(v.std(ddof=1) / 1e3) if len(v) > 1 else (0.0 if len(v) else None),
+                     "held_fraction": len(v) / len(trials)})
+    return rows
+
+
+def table(results: dict) -> dict:
+    """The Fig. 15b table from :func:`run`'s optimal and random trials, with ``mean_reduction_pct``."""
+    opt, rnd = summary(results["optimal"]), summary(results["random"])
+    rows, red = [], []
+    for o, r in zip(opt, rnd):
+        rows.append({"mass_g": o["mass_g"], "optimal_mean_kpa": o["mean_kpa"], "optimal_sd_kpa": o["sd_kpa"],
+                     "random_mean_kpa": r["mean_kpa"], "random_sd_kpa": r["sd_kpa"],
+                     "held_fraction_optimal": o["held_fraction"], "held_fraction_random": r["held_fraction"]})
+        if o["mean_kpa"] is not None and r["mean_kpa"] is not None:
+            red.append(100.0 * (r["mean_kpa"] - o["mean_kpa"]) / r["mean_kpa"])
+    return {"rows": rows, "mean_reduction_pct": float(np.mean(red)) if red else None,
+            "masses_compared": len(red)}
+
+
+def fig15b(finger, masses, trials: int, seed: int, protocol: Protocol | None = None, pool=None,
+           progress: bool = False) -> dict:
+    """Fig. 15b simulated: the sphere at the optimal and at random positions; :func:`table`'s result."""
+    return table(run(sphere_setup(finger, protocol), masses, trials, seed, pool=pool, progress=progress))
+
+
+def fig16c(finger, masses, trials: int, seed: int, protocol: Protocol | None = None, pool=None,
+           progress: bool = False) -> dict:
+    """Fig. 16c simulated: sphere, cylinder and cuboid of the same volume at their optimal poses.
+
+    Returns ``{shape: summary rows}`` (:func:`summary`).
+    """
+    out = {}
+    for shape in SHAPES:
+        res = run(shape_setup(shape, finger, protocol), masses, trials, seed, ("optimal",), pool, progress)
+        out[shape] = summary(res["optimal"])
+    return out
+
+
+def height_scan(setup: Setup, mass: float, mu: float, heights) -> dict:
+    """Exact holding pressure (Pa; ``None``: not held) of the centred hand with the object raised by ``heights`` (m).
+
+    Also the mean contact polar angle (rad, on a sphere) and eta (Eq. 15, m^3) of the contacts.
+    """
+    out = {"height": [], "pressure": [], "alpha": [], "eta": []}
+    for dz in np.asarray(heights, dtype=float):
+        pose = setup.optimal.moved(dz=float(dz))
+        c = setup.hand.contacts(setup.obj, pose)
+        centre = np.array([pose.x, pose.y, pose.z])
+        h = holding_pressure(c, centre, mass, mu, setup.p_max) if not c.collides else None
+        r = c.point - centre
+        alpha = np.arccos(np.clip(r[:, 2] / np.linalg.norm(r, axis=1), -1, 1))
+        beta = np.arctan2(r[:, 1], r[:, 0])
+        rad = float(np.mean(np.linalg.norm(r, axis=1)))
+        out["height"].append(float(dz))
+        out["pressure"].append(h.pressure if h is not None and h.held else None)
+        out["alpha"].append(float(np.mean(alpha)))
+        out["eta"].append(float(grasp.eta(alpha, beta, rad)) if c.touched.all() else 0.0)
+    return out
+
+
+__all__ = ["SHAPES", "RADIUS", "table2_angles", "sphere_setup", "shape_setup", "run", "summary", "table", "fig15b",
+           "fig16c", "height_scan"]
