@@ -45,12 +45,14 @@ def emit(payload: dict, as_json: bool, lines: list[str]) -> None:
 def build_parser() -> ArgumentParser:
     parser = ArgumentParser(prog="softgrasp", description=__doc__.splitlines()[0])
     from softgrasp.cli import book, explore, finger, grasp  # one import per sub-command module
+    from softgrasp.cli import rig
 
     sub = parser.add_subparsers(dest="command", required=True, parser_class=ArgumentParser)
     grasp.register(sub)
     finger.register(sub)
     book.register(sub)
     explore.register(sub)
+    rig.register(sub)
     return parser
 
 
