@@ -7,7 +7,7 @@ value found is within a relative gap of 1e-6 of the exact optimum (the
 equatorial square, eta* = 32 A^3). Then the throughput of the batched eta
 against a per-configuration ``numpy.linalg.det`` loop, in the same run.
 
-Targets (issue 2): our ``best`` configuration reaches 1e-6 in at most 5,000
+Targets (the GA's speed goals): our ``best`` configuration reaches 1e-6 in at most 5,000
 evaluations (median), at least 5x fewer than differential evolution; batched
 eta at least 5e6 configurations per second on 2 cores.
 
