@@ -38,6 +38,7 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.optimize import brentq
 
 from softgrasp import validate
 
@@ -304,8 +305,8 @@ class Hand:
     def centred_pose(self, obj, contact_height: float = 0.0, yaw: float = 0.0) -> Pose:
         """The centred pose at which finger 0 first touches ``obj`` at ``contact_height`` (m) above its centre.
 
-        Found by bisection on the object's depth below the palm (the contact rises as the
-        object is lowered); raises ValueError if no depth in range gives that contact.
+        Found by a bracketed root search (brentq) on the object's depth below the palm;
+        raises ValueError if no depth in range gives that contact.
         """
         L = float(self.finger.length)
 
@@ -315,23 +316,17 @@ class Hand:
                 return None
             return float(c.point[0, 2] - z)
 
-        lo, hi = -2.0 * L - 2.0 * obj.half_width, 0.0
-        zs = np.linspace(lo, hi, 41)
+        zs = np.linspace(-2.0 * L - 2.0 * obj.half_width, 0.0, 17)
         hs = [height_at(z) for z in zs]
-        ok = [i for i, h in enumerate(hs) if h is not None]
-        for i, j in zip(ok[:-1], ok[1:]):
-            if j == i + 1 and (hs[i] - contact_height) * (hs[j] - contact_height) <= 0:
-                a, b = zs[i], zs[j]
-                for _ in range(50):
-                    m = 0.5 * (a + b)
-                    hm = height_at(m)
-                    if hm is None:
-                        break
-                    if (hs[i] - contact_height) * (hm - contact_height) <= 0:
-                        b = m
-                    else:
-                        a = m
-                return Pose(0.0, 0.0, 0.5 * (a + b), yaw)
+        for i in range(len(zs) - 1):
+            a, b = hs[i], hs[i + 1]
+            if a is not None and b is not None and (a - contact_height) * (b - contact_height) <= 0:
+                def miss(z, a=a):
+                    h = height_at(z)
+                    return (a if h is None else h) - contact_height
+
+                z = brentq(miss, zs[i], zs[i + 1], xtol=1e-8)
+                return Pose(0.0, 0.0, float(z), yaw)
         raise ValueError(f"contact_height must be reachable by this hand on a {obj.name}, got {contact_height:g} m")
 
 

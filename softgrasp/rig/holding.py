@@ -65,53 +65,50 @@ def _tangents(normal):
     return np.stack([t1, t2], 1)
 
 
-def _solve_piece(active, n_in, T, r, slope, pt, mu, weight, p_lo, p_hi):
-    """One cone program over ``[p_lo, p_hi]`` (kPa) with the ``active`` fingers; returns (P, t) or None."""
-    idx = np.flatnonzero(active)
+def _wrench_columns(n_in, T, r):
+    """Unit wrenches (6, nf) of the normals and (6, nf, 2) of the tangents: ``[f; r x f]`` (Eq. (12)'s G)."""
+    wn = np.concatenate([n_in, np.cross(r, n_in)], axis=1).T
+    wt = np.concatenate([T, np.cross(r[:, None, :], T)], axis=2).transpose(2, 0, 1)
+    return wn, wt
+
+
+def _solve_piece(idx, wn, wt, slope, pt, mu, weight, p_lo, p_hi):
+    """One cone program over ``[p_lo, p_hi]`` (kPa) with the fingers ``idx``; returns (P, t, residual) or None."""
     na = len(idx)
     nv = 1 + 2 * na
-    # equality rows: [forces; torques] = (0, 0, W, 0, 0, 0)
-    A_eq = np.zeros((6, nv))
-    b_eq = np.array([0.0, 0.0, weight, 0.0, 0.0, 0.0])
-    for j, i in enumerate(idx):
-        f_p = slope[i] * _KPA * n_in[i]  # d(force)/dP per kPa
-        A_eq[:3, 0] += f_p
-        A_eq[3:, 0] += np.cross(r[i], f_p)
-        f_0 = slope[i] * pt[i] * _KPA * n_in[i]  # the force's offset, moved to the right-hand side
-        b_eq[:3] += f_0
-        b_eq[3:] += np.cross(r[i], f_0)
-        for a in range(2):
-            A_eq[:3, 1 + 2 * j + a] = T[i, a]
-            A_eq[3:, 1 + 2 * j + a] = np.cross(r[i], T[i, a])
-    rows = [A_eq]
-    rhs = [b_eq]
-    # P >= p_lo, P <= p_hi (nonnegative cone: b - A x >= 0)
-    A_nn = np.zeros((2, nv))
-    A_nn[0, 0], A_nn[1, 0] = -1.0, 1.0
-    rows.append(A_nn)
-    rhs.append(np.array([-p_lo, p_hi]))
-    cones = [clarabel.ZeroConeT(6), clarabel.NonnegativeConeT(2)]
-    for j, i in enumerate(idx):  # (mu s (P - P_t), t) in the second-order cone
-        A_c = np.zeros((3, nv))
-        A_c[0, 0] = -mu[i] * slope[i] * _KPA
-        A_c[1, 1 + 2 * j] = -1.0
-        A_c[2, 2 + 2 * j] = -1.0
-        rows.append(A_c)
-        rhs.append(np.array([-mu[i] * slope[i] * pt[i] * _KPA, 0.0, 0.0]))
-        cones.append(clarabel.SecondOrderConeT(3))
-    A = sparse.csc_matrix(np.vstack(rows))
-    b = np.concatenate(rhs)
+    A = np.zeros((6 + 2 + 3 * na, nv))
+    b = np.zeros(6 + 2 + 3 * na)
+    # Eq. (12): sum_i s_i (P - P_t,i) w_n,i + W_t,i t_i = (0, 0, m g, 0, 0, 0)
+    A[:6, 0] = wn[:, idx] @ (slope[idx] * _KPA)
+    A[:6, 1:] = wt[:, idx, :].reshape(6, 2 * na)
+    b[:6] = wn[:, idx] @ (slope[idx] * pt[idx] * _KPA)
+    b[2] += weight
+    A[6, 0], b[6] = -1.0, -p_lo  # P >= p_lo (nonnegative cone: b - A x >= 0)
+    A[7, 0], b[7] = 1.0, p_hi    # P <= p_hi
+    rows = 8 + 3 * np.arange(na)  # (mu s (P - P_t), t) in the second-order cone, Eq. (14)
+    A[rows, 0] = -mu[idx] * slope[idx] * _KPA
+    b[rows] = -mu[idx] * slope[idx] * pt[idx] * _KPA
+    A[rows + 1, 1 + 2 * np.arange(na)] = -1.0
+    A[rows + 2, 2 + 2 * np.arange(na)] = -1.0
+    cones = [clarabel.ZeroConeT(6), clarabel.NonnegativeConeT(2)] + [clarabel.SecondOrderConeT(3)] * na
     q = np.zeros(nv)
     q[0] = 1.0
-    settings = clarabel.DefaultSettings()
-    settings.verbose = False
-    settings.tol_gap_abs = settings.tol_gap_rel = 1e-10
-    settings.tol_feas = 1e-10
-    sol = clarabel.DefaultSolver(sparse.csc_matrix((nv, nv)), q, A, b, cones, settings).solve()
+    sol = clarabel.DefaultSolver(sparse.csc_matrix((nv, nv)), q, sparse.csc_matrix(A), b, cones, _SETTINGS).solve()
     if sol.status not in (clarabel.SolverStatus.Solved, clarabel.SolverStatus.AlmostSolved):
         return None
     x = np.asarray(sol.x)
-    return x[0], x[1:].reshape(na, 2), idx, float(np.max(np.abs(A_eq @ x - b_eq)))
+    return x[0], x[1:].reshape(na, 2), float(np.max(np.abs(A[:6] @ x - b[:6])))
+
+
+def _settings():
+    st = clarabel.DefaultSettings()
+    st.verbose = False
+    st.tol_gap_abs = st.tol_gap_rel = 1e-10
+    st.tol_feas = 1e-10
+    return st
+
+
+_SETTINGS = _settings()
 
 
 def holding_pressure(contacts, centre, mass: float, mu, p_max: float, g: float = G_EARTH) -> Holding:
@@ -130,7 +127,7 @@ def holding_pressure(contacts, centre, mass: float, mu, p_max: float, g: float =
         return Holding(False, None)
     n_in = -np.asarray(contacts.normal, dtype=float)
     T = _tangents(n_in)
-    r = np.asarray(contacts.point, dtype=float) - np.asarray(centre, dtype=float)
+    wn, wt = _wrench_columns(n_in, T, np.asarray(contacts.point, dtype=float) - np.asarray(centre, dtype=float))
     pt = np.where(ok, contacts.touch_pressure, np.inf) / _KPA
     slope = np.where(ok, contacts.slope, 0.0)
     cuts = np.unique(pt[ok])
@@ -138,10 +135,10 @@ def holding_pressure(contacts, centre, mass: float, mu, p_max: float, g: float =
     for lo, hi in zip(edges[:-1], edges[1:]):
         if hi < lo:
             continue
-        active = ok & (pt <= lo + 1e-12)
-        out = _solve_piece(active, n_in, T, r, slope, pt, mu, mass * g, lo, hi)
+        idx = np.flatnonzero(ok & (pt <= lo + 1e-12))
+        out = _solve_piece(idx, wn, wt, slope, pt, mu, mass * g, lo, hi)
         if out is not None:
-            P, t, idx, resid = out
+            P, t, resid = out
             N = np.zeros(nf)
             N[idx] = slope[idx] * (P - pt[idx]) * _KPA
             F = np.zeros((nf, 3))

@@ -1,0 +1,57 @@
+"""``softgrasp experiment``: the JSON table and every bad input exiting 2 with the flag named."""
+
+import json
+
+import pytest
+
+from softgrasp.cli import main
+from softgrasp.rig import experiments
+from softgrasp.rig.protocol import Protocol
+
+
+def run(capsys, *argv):
+    try:
+        code = main(list(argv))
+    except SystemExit as exc:
+        code = exc.code
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def test_json_table_matches_the_api(capsys):
+    code, out, _ = run(capsys, "experiment", "--shape", "sphere", "--masses-g", "50", "100", "2000",
+                       "--trials", "3", "--seed", "4", "--workers", "0", "--json")
+    assert code == 0
+    doc = json.loads(out)
+    keys = {"mass_g", "optimal_mean_kpa", "optimal_sd_kpa", "random_mean_kpa", "random_sd_kpa",
+            "held_fraction_optimal", "held_fraction_random"}
+    assert [r["mass_g"] for r in doc["rows"]] == [50, 100, 2000]
+    assert all(keys == set(r) for r in doc["rows"])
+    assert doc["rows"][2]["optimal_mean_kpa"] is None and doc["rows"][2]["held_fraction_optimal"] == 0
+    api = experiments.table(experiments.run(experiments.sphere_setup(experiments.make_finger(), Protocol()),
+                                            [0.05, 0.1, 2.0], 3, 4))
+    assert doc["rows"] == api["rows"]
+    assert doc["mean_reduction_pct"] == pytest.approx(api["mean_reduction_pct"])
+
+
+@pytest.mark.parametrize("argv, flag", [
+    (["--masses-g", "-5", "--trials", "2", "--seed", "1"], "--masses-g"),
+    (["--masses-g", "200", "100", "--trials", "2", "--seed", "1"], "--masses-g"),
+    (["--masses-g", "1e9", "--trials", "2", "--seed", "1"], "--masses-g"),
+    (["--masses-g", "nan", "--trials", "2", "--seed", "1"], "--masses-g"),
+    (["--masses-g", "100", "--trials", "0", "--seed", "1"], "--trials"),
+    (["--masses-g", "100", "--trials", "two", "--seed", "1"], "--trials"),
+    (["--masses-g", "100", "--trials", "2", "--seed", "-1"], "--seed"),
+    (["--masses-g", "100", "--trials", "2"], "--seed"),
+    (["--masses-g", "100", "--trials", "2", "--seed", "1", "--scheduler", "localhost"], "--scheduler"),
+    (["--masses-g", "100", "--trials", "2", "--seed", "1", "--workers", "-1"], "--workers"),
+    (["--masses-g", "100", "--trials", "2", "--seed", "1", "--mu", "0"], "--mu"),
+    (["--masses-g", "100", "--trials", "2", "--seed", "1", "--shape", "torus"], "--shape"),
+    (["--masses-g", "100", "--trials", "2", "--seed", "1", "--finger", "steel"], "--finger"),
+    (["--trials", "2", "--seed", "1"], "--masses-g"),
+])
+def test_bad_input_exits_2_naming_the_flag(capsys, argv, flag):
+    code, out, err = run(capsys, "experiment", *argv)
+    assert code == 2
+    assert flag in err and len(err.strip().splitlines()) == 1
+    assert out == ""
