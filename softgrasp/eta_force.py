@@ -5,7 +5,7 @@ The stability coefficient ``eta`` (Eq. 15) depends only on where the contacts ar
 centroid (:func:`softgrasp.grasp.eta`). It cannot see gravity, the contact normals
 or friction, which decide the force that holds the object
 (:func:`softgrasp.grasp.min_grasp_force`). This module makes grasps that show the
-difference: random grasps (:func:`random_grasps`), rigid motions of one grasp that
+difference: random grasps (:func:`random_grasps`), rings of contacts (:func:`ring`), rigid motions of one grasp that
 keep eta exactly (:func:`rotated`, :func:`mirrored`, :func:`tilt_family`), the
 minimum force over a batch with progress (:func:`min_forces`), the rank
 correlation of eta and force (:func:`rank_correlation`), a grid of forces over
@@ -45,6 +45,13 @@ def random_grasps(count: int, fingers: int = 4, alpha_range=(0.0, np.pi), beta_r
     alpha = np.arccos(rng.uniform(np.cos(hi), np.cos(lo), (count, fingers)))
     beta = rng.uniform(b_lo, b_hi, (count, fingers))
     return alpha, beta
+
+
+def ring(alpha: float, fingers: int = 4, beta0: float = 0.0):
+    """``fingers`` contacts equally spaced in ``beta`` (from ``beta0``) on the circle ``alpha`` (rad)."""
+    fingers = validate.integer("fingers", fingers, grasp.MIN_FINGERS, grasp.MAX_FINGERS)
+    alpha = float(validate.in_range("alpha", alpha, 0.0, np.pi, "rad"))
+    return np.full(fingers, alpha), float(beta0) + 2 * np.pi * np.arange(fingers) / fingers
 
 
 def _angles(points):
@@ -174,5 +181,5 @@ def force_reduction(alpha, beta, random_alpha, random_beta, radius, mass, mu, pr
     return ForceReduction(f, med, mean, 1.0 - f / med, int(ok.sum()), int((~ok).sum()))
 
 
-__all__ = ["random_grasps", "rotated", "mirrored", "tilt_family", "min_forces", "RankCorrelation",
+__all__ = ["random_grasps", "ring", "rotated", "mirrored", "tilt_family", "min_forces", "RankCorrelation",
            "rank_correlation", "force_grid", "ForceReduction", "force_reduction"]
