@@ -20,8 +20,11 @@ Two named configurations (:data:`CONFIGS`):
     elite; it reaches the exact optimum to a relative gap of 1e-6.
 
 Objectives: ``eta`` (maximise Eq. 15, the paper's) or ``force`` (minimise the
-minimum grasp force of :func:`softgrasp.grasp.min_grasp_force`, the quantity
-the paper's experiment cares about). Fitness is evaluated as a vectorised batch
+minimum grasp force of :func:`softgrasp.force.min_grasp_force`, the quantity
+the paper's experiment cares about). ``require_hold=True`` adds the force
+balance and friction constraints of Eq. (19): a grasp whose contacts cannot
+hold ``mass`` with friction ``mu`` (exact Coulomb cones, unbounded force) does
+not count (eta 0). Fitness is evaluated as a vectorised batch
 over the population; ``map`` may be any ``concurrent.futures``-style
 ``map`` (``builtins.map``, a process pool's, a ``dask.distributed`` client's),
 over which the population is split into ``chunks``. With dask.distributed, pass
@@ -40,7 +43,7 @@ from deap import base, creator, tools
 from scipy.optimize import minimize
 from tqdm.auto import tqdm
 
-from softgrasp import grasp, validate
+from softgrasp import force, grasp, validate
 
 # DEAP's creator classes are made once, at import, so that individuals pickle.
 if not hasattr(creator, "FitnessEta"):
@@ -73,6 +76,28 @@ class GAConfig:
     polish_tol: float = 1e-13
 
 
+CROSSOVERS = ("one_point", "blend")
+MUTATIONS = ("reset", "gaussian")
+POPULATION_MAX = GENERATIONS_MAX = 100_000
+
+
+def check_config(cfg: GAConfig) -> GAConfig:
+    """Every field of a :class:`GAConfig` in its range (``ValueError`` naming the field)."""
+    p = validate.integer("population", cfg.population, 2, POPULATION_MAX)
+    validate.integer("generations", cfg.generations, 0, GENERATIONS_MAX)
+    for name in ("cxpb", "indpb"):
+        grasp.check_scalar(name, getattr(cfg, name), 0.0, 1.0, "(a probability)")
+    validate.choice("crossover", cfg.crossover, CROSSOVERS)
+    validate.choice("mutation", cfg.mutation, MUTATIONS)
+    validate.integer("tournsize", cfg.tournsize, 1, p)
+    validate.integer("elite", cfg.elite, 0, p - 1)
+    grasp.check_scalar("sigma", cfg.sigma, 0.0, 10.0, "(a fraction of the interval)", lo_open=True)
+    grasp.check_scalar("blend", cfg.blend, 0.0, 10.0, "")
+    validate.integer("polish", cfg.polish, 0, 100)
+    grasp.check_scalar("polish_tol", cfg.polish_tol, 0.0, 1.0, "", lo_open=True)
+    return cfg
+
+
 CONFIGS = {
     "best": GAConfig("best", population=60, generations=20, cxpb=0.8, indpb=0.25,
                      crossover="blend", mutation="gaussian", tournsize=3, elite=2,
@@ -83,21 +108,28 @@ CONFIGS = {
 
 
 class Objective:
-    """Picklable batch objective: ``X`` of shape ``(N, 2n)`` (rad) -> fitness of shape ``(N,)``."""
+    """Picklable batch objective: ``X`` of shape ``(N, 2n)`` (rad) -> fitness of shape ``(N,)``.
 
-    def __init__(self, objective: str, radius: float, mass=None, mu=None,
-                 variant: str = "corrected", facets: int = 8):
+    Built by :func:`optimize` from checked settings (radius in m, mass in kg).
+    ``eta``: Eq. (15), 0 where ``require_hold`` and the grasp cannot hold;
+    ``force``: the minimum grasp force (N), :data:`INFEASIBLE_FORCE` where it cannot hold.
+    """
+
+    def __init__(self, objective: str, radius: float, mass=None, mu=None, variant: str = "corrected",
+                 facets: int = 8, cone: str = "exact", require_hold: bool = False):
         self.objective, self.radius, self.mass, self.mu = objective, radius, mass, mu
-        self.variant, self.facets = variant, facets
+        self.variant, self.facets, self.cone, self.require_hold = variant, facets, cone, require_hold
 
     def __call__(self, X):
         X = np.atleast_2d(np.asarray(X, dtype=float))
         n = X.shape[1] // 2
-        a, b = X[:, :n], X[:, n:]
-        if self.objective == "eta":
-            return grasp.eta(a, b, self.radius, self.variant)
-        f = grasp.min_normal_force(a, b, self.radius, self.mass, self.mu, self.facets)
-        return np.where(np.isfinite(f), f, INFEASIBLE_FORCE)
+        c = grasp.contacts(X[:, :n], X[:, n:])
+        if self.objective == "eta" and not self.require_hold:
+            return c.eta(self.variant) * self.radius**3
+        f = force.min_normal_force(c.alpha, c.beta, self.radius, self.mass, self.mu, self.facets, self.cone)
+        if self.objective == "force":
+            return np.where(np.isfinite(f), f, INFEASIBLE_FORCE)
+        return np.where(np.isfinite(f), c.eta(self.variant) * self.radius**3, 0.0)  # Eq. (19)
 
 
 @dataclass
@@ -117,24 +149,55 @@ class GAResult:
     ga_fitness: float = float("nan")  # best fitness before the polish
     polish_nevals: int = 0
     bounds: dict = field(default_factory=dict)
+    require_hold: bool = False
 
 
-def _check(fingers, alpha_range, beta_range, objective, config, mass, mu, seed, variant):
+@dataclass(frozen=True)
+class RunSpec:
+    """Everything one GA run needs, checked: genes ``lo``/``hi`` (rad, ``2n``), the objective, how to map."""
+
+    config: GAConfig
+    n: int
+    lo: np.ndarray
+    hi: np.ndarray
+    fn: Objective
+    map: object = map
+    chunks: int = 1
+    progress: bool = False
+    seed: int = 0
+    bounds: dict = field(default_factory=dict)
+
+    @property
+    def objective(self) -> str:
+        return self.fn.objective
+
+
+def _pair(name, value, lo, hi):
+    if np.shape(value) != (2,):
+        raise ValueError(f"{name} must be LO HI (two numbers, rad), got {value!r}")
+    return validate.interval(name, *grasp.check_real(name, value), lo, hi, "rad")
+
+
+def _check(fingers, alpha_range, beta_range, objective, config, mass, mu, seed, variant, overrides):
     n = validate.integer("fingers", fingers, grasp.MIN_FINGERS, grasp.MAX_FINGERS)
-    ar = validate.interval("alpha_range", *alpha_range, 0.0, np.pi, "rad")
-    br = validate.interval("beta_range", *beta_range, 0.0, 2 * np.pi, "rad")
+    ar = _pair("alpha_range", alpha_range, 0.0, np.pi)
+    br = _pair("beta_range", beta_range, 0.0, 2 * np.pi)
     validate.choice("objective", objective, OBJECTIVES)
     validate.choice("variant", variant, grasp.VARIANTS)
     if isinstance(config, str):
         config = CONFIGS[validate.choice("config", config, tuple(CONFIGS))]
+    elif not isinstance(config, GAConfig):
+        raise ValueError(f"config must be one of {', '.join(CONFIGS)} or a GAConfig, got {config!r}")
+    unknown = sorted(set(overrides) - set(GAConfig.__dataclass_fields__) - {"name"})
+    if unknown or "name" in overrides:
+        raise ValueError(f"overrides must be GAConfig fields ({', '.join(GAConfig.__dataclass_fields__)}; "
+                         f"not name), got {', '.join(unknown or ['name'])}")
     validate.integer("seed", seed, 0)
-    if objective == "force" and (mass is None or mu is None):
-        raise ValueError("mass and mu must be given for objective 'force'")
     if mass is not None:
-        validate.nonnegative("mass", mass)
+        mass = float(grasp.check_scalar("mass", mass, 0.0, grasp.MASS_MAX, "kg"))
     if mu is not None:
-        validate.positive("mu", mu)
-    return n, ar, br, config
+        mu = grasp.check_scalar("mu", mu, 0.0, grasp.MU_MAX, "", lo_open=True)
+    return n, ar, br, check_config(replace(config, **overrides)), mass, mu
 
 
 def _toolbox(cfg: GAConfig, n: int, lo: np.ndarray, hi: np.ndarray, individual):
@@ -167,26 +230,31 @@ def _toolbox(cfg: GAConfig, n: int, lo: np.ndarray, hi: np.ndarray, individual):
 def optimize(radius, fingers: int = 4, alpha_range=(0.0, np.pi / 2), beta_range=(0.0, 2 * np.pi),
              objective: str = "eta", config="best", seed: int = 0, mass=None, mu=None,
              variant: str = "corrected", map=map, chunks: int = 1, progress: bool = False,
-             **overrides) -> GAResult:
+             require_hold: bool = False, cone: str = "exact", facets: int = 8, **overrides) -> GAResult:
     """Search the grasp position on a sphere of ``radius`` (m) with the GA.
 
     ``alpha_range`` within ``[0, pi]`` and ``beta_range`` within ``[0, 2 pi]`` (rad)
-    bound every contact. ``objective='force'`` needs ``mass`` (kg) and ``mu``.
+    bound every contact. ``objective='force'`` and ``require_hold=True`` (the
+    constraints of Eq. 19) need ``mass`` (kg) and ``mu``; ``cone`` and ``facets``
+    choose the friction cone of the force (:func:`softgrasp.force.min_grasp_force`).
     ``config`` is ``'best'``, ``'paper'`` or a :class:`GAConfig`; keyword
     ``overrides`` replace its fields (e.g. ``generations=20``). The same ``seed``
     gives the same result on every run, whatever ``map`` evaluates on.
     """
-    n, ar, br, cfg = _check(fingers, alpha_range, beta_range, objective, config, mass, mu, seed, variant)
+    n, ar, br, cfg, mass, mu = _check(fingers, alpha_range, beta_range, objective, config, mass, mu, seed,
+                                      variant, overrides)
     radius = grasp.check_radius(radius)
-    if overrides:
-        cfg = replace(cfg, **overrides)
-    validate.integer("population", cfg.population, 2)
-    validate.integer("generations", cfg.generations, 0)
-    validate.integer("chunks", chunks, 1)
-    lo = np.array([ar[0]] * n + [br[0]] * n)
-    hi = np.array([ar[1]] * n + [br[1]] * n)
+    if not isinstance(require_hold, (bool, np.bool_)):
+        raise ValueError(f"require_hold must be True or False, got {require_hold!r}")
+    if (objective == "force" or require_hold) and (mass is None or mu is None):
+        raise ValueError(f"mass and mu must be given for {'objective force' if objective == 'force' else 'require_hold'}")
+    validate.choice("cone", cone, grasp.CONES)
+    fn = Objective(objective, radius, mass, mu, variant, grasp.check_facets(facets), cone, bool(require_hold))
+    spec = RunSpec(cfg, n, np.array([ar[0]] * n + [br[0]] * n), np.array([ar[1]] * n + [br[1]] * n), fn, map,
+                   validate.integer("chunks", chunks, 1, 10_000), bool(progress), seed,
+                   {"alpha_range": ar, "beta_range": br})
     with _seeded(seed):
-        return _run(cfg, n, lo, hi, radius, objective, mass, mu, variant, map, chunks, progress, seed, ar, br)
+        return _run(spec)
 
 
 @contextmanager
@@ -200,10 +268,10 @@ def _seeded(seed):
         random.setstate(saved)
 
 
-def _run(cfg, n, lo, hi, radius, objective, mass, mu, variant, map, chunks, progress, seed, ar, br):
+def _run(spec: RunSpec) -> GAResult:
+    cfg, n, lo, hi, objective, chunks = spec.config, spec.n, spec.lo, spec.hi, spec.objective, spec.chunks
     individual = creator.GraspEta if objective == "eta" else creator.GraspForce
     sign = 1.0 if objective == "eta" else -1.0  # larger wvalue is better
-    fn = Objective(objective, radius, mass, mu, variant)
     tb = _toolbox(cfg, n, lo, hi, individual)
     nevals = 0
 
@@ -212,7 +280,7 @@ def _run(cfg, n, lo, hi, radius, objective, mass, mu, variant, map, chunks, prog
         X = np.clip(np.asarray(X, dtype=float).reshape(-1, 2 * n), lo, hi)
         nevals += len(X)
         parts = np.array_split(X, min(chunks, len(X)))
-        return np.concatenate(list(map(fn, parts)))
+        return np.concatenate(list(spec.map(spec.fn, parts)))
 
     def assign(inds):
         inds = [ind for ind in inds if not ind.fitness.valid]
@@ -233,7 +301,7 @@ def _run(cfg, n, lo, hi, radius, objective, mass, mu, variant, map, chunks, prog
     pop = tb.population(n=cfg.population)
     logbook.record(gen=0, nevals=assign(pop), **stats.compile(pop))
     hof.update(pop)
-    bar = tqdm(range(1, cfg.generations + 1), desc=f"GA ({cfg.name}, {objective})", disable=not progress,
+    bar = tqdm(range(1, cfg.generations + 1), desc=f"GA ({cfg.name}, {objective})", disable=not spec.progress,
                leave=False)
     for gen in bar:
         elite = [tb.clone(ind) for ind in tools.selBest(pop, cfg.elite)]
@@ -264,8 +332,7 @@ def _run(cfg, n, lo, hi, radius, objective, mass, mu, variant, map, chunks, prog
     x, best = candidates[0]
     hall = [(c[0][:n], c[0][n:], float(c[1])) for c in candidates]
     return GAResult(x[:n].copy(), x[n:].copy(), float(best), objective, cfg, logbook, hall, nevals,
-                    seed, float(ga_best), nevals - polish_evals_before,
-                    {"alpha_range": ar, "beta_range": br})
+                    spec.seed, float(ga_best), nevals - polish_evals_before, spec.bounds, spec.fn.require_hold)
 
 
 def _distinct(hof, k):

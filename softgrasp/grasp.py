@@ -1,30 +1,32 @@
-"""Grasp mechanics of a sphere held at point contacts with friction (Sections 2.3.2-2.3.3).
+"""Grasp geometry of a sphere held at point contacts (Sections 2.3.2-2.3.3).
 
 Angles are the paper's (Eq. 16): ``alpha`` from the ``+z`` pole (0..pi, so
 ``alpha > pi/2`` is below the equator), ``beta`` the azimuth about ``z``. The
 last axis of ``alpha`` and ``beta`` indexes the contacts (2 to 8); any leading
-axes are a batch of configurations (a GA population). SI units: radius in m,
-mass in kg, forces in N, torques in N m.
+axes are a batch of configurations (a GA population); ``alpha`` and ``beta``
+have the same shape. SI units: radius in m, mass in kg, forces in N, torques
+in N m.
 
-Contents: contact points (Eq. 16), the cross-product matrix (Eq. 8, both the
-printed and the corrected form), the grasp matrix (Eqs. 7, 17), the stability
-coefficient ``eta = sqrt(det(G G^T))`` (Eq. 15), contact frames and Coulomb
-friction cones (Eqs. 13-14), the minimum grasp force under gravity (a linear
-program on Eq. 12 through scipy's HiGHS), and the standard quality metrics
-beside eta: Ferrari-Canny epsilon (L1 and L-infinity), the smallest singular
-value and the isotropy index.
+Contents: the physical ranges and their checks, contact points (Eq. 16), the
+cross-product matrix (Eq. 8, both the printed and the corrected form), the
+grasp matrix (Eqs. 7, 17), the stability coefficient
+``eta = sqrt(det(G G^T))`` (Eq. 15) and the contact frames (Eq. 13). The
+friction cones and the minimum grasp force live in :mod:`softgrasp.force`, the
+quality metrics in :mod:`softgrasp.quality`; their public names stay
+importable from here (``grasp.min_grasp_force``, ``grasp.quality``, ...).
+
+Public functions check their inputs once; the private kernels take checked arrays.
 """
 
 from __future__ import annotations
 
+import importlib
 import os
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
-from scipy.linalg import block_diag
-from scipy.optimize import linprog
-from scipy.spatial import ConvexHull, QhullError
 
 from softgrasp import validate
 
@@ -33,32 +35,162 @@ G_EARTH = 9.81
 
 MIN_FINGERS, MAX_FINGERS = 2, 8
 VARIANTS = ("corrected", "printed")
-CONES = ("inner", "outer")
+RADIUS_RANGE = (1e-3, 10.0)
+"""Sphere radii accepted (m): 1 mm to 10 m."""
+MU_MAX = 10.0
+"""Largest friction coefficient accepted (rubber on rubber is about 1-2)."""
+MASS_MAX = 1000.0
+"""Largest object mass accepted (kg); forces scale exactly with the weight."""
+G_MAX = 1000.0
+"""Largest gravitational acceleration accepted (m/s^2)."""
+FACETS_MAX = 1024
+"""Most facets of a polyhedral friction cone."""
+POLYHEDRAL = ("inner", "outer")
+CONES = ("exact",) + POLYHEDRAL
+"""Friction cones of the minimum grasp force: the exact circular cone of Eq. (14), or the
+inscribed / circumscribed polygon."""
 
 
 # --------------------------------------------------------------------------- checks
 
+def check_real(name: str, value) -> np.ndarray:
+    """``value`` as a finite float array; booleans, complex numbers and strings are refused."""
+    arr = np.asarray(value)
+    if arr.dtype.kind not in "iuf":
+        raise ValueError(f"{name} must be real numbers, got {_show(value)}")
+    return validate.finite(name, arr)
+
+
+def _show(value) -> str:
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
 def check_angles(alpha, beta):
-    """Validated ``(alpha, beta)`` arrays (rad) with 2 to 8 contacts on the last axis."""
+    """Validated ``(alpha, beta)`` float arrays (rad) of one shape with 2 to 8 contacts on the last axis."""
+    alpha = check_real("alpha", alpha)
+    beta = check_real("beta", beta)
     alpha = validate.in_range("alpha", alpha, 0.0, np.pi, "rad")
-    beta = validate.finite("beta", beta)
     if alpha.ndim == 0 or beta.ndim == 0:
-        raise ValueError("alpha and beta must list one angle per contact")
+        raise ValueError("alpha and beta must list one angle per contact, got a single number")
     validate.same_length("alpha", alpha, "beta", beta)
+    if alpha.shape != beta.shape:
+        raise ValueError(f"alpha and beta must have the same shape, got {alpha.shape} and {beta.shape}")
     validate.integer("number of contacts", alpha.shape[-1], MIN_FINGERS, MAX_FINGERS)
-    return np.broadcast_arrays(alpha, beta)
+    return alpha, beta
+
+
+def check_scalar(name: str, value, lo: float, hi: float, unit: str, lo_open: bool = False) -> float:
+    """One real number in ``[lo, hi]`` (``(lo, hi]`` with ``lo_open``); arrays are refused by name."""
+    arr = check_real(name, value)
+    u = f" {unit}" if unit else ""
+    if arr.ndim != 0:
+        raise ValueError(f"{name} must be one number{u}, got an array of shape {arr.shape}")
+    x = float(arr)
+    if x < lo or x > hi or (lo_open and x <= lo):
+        raise ValueError(f"{name} must be in {'(' if lo_open else '['}{lo:g}, {hi:g}]{u}, got {_fmt(value)}")
+    return x
 
 
 def check_radius(radius) -> float:
-    return float(validate.positive("radius", radius))
+    """The sphere radius (m), one number in :data:`RADIUS_RANGE`."""
+    return check_scalar("radius", radius, *RADIUS_RANGE, "m")
+
+
+def check_mu(mu, name: str = "mu") -> np.ndarray:
+    """Coulomb friction coefficient(s) in ``(0, MU_MAX]``, as a float array (a scalar stays 0-d)."""
+    arr = check_real(name, mu)
+    if np.any(arr <= 0) or np.any(arr > MU_MAX):
+        raise ValueError(f"{name} must be in (0, {MU_MAX:g}], got {_fmt(mu)}")
+    return arr
+
+
+def check_mass(mass, name: str = "mass") -> np.ndarray:
+    """Object mass(es) in ``[0, MASS_MAX]`` kg, as a float array (a scalar stays 0-d)."""
+    arr = check_real(name, mass)
+    if np.any(arr < 0) or np.any(arr > MASS_MAX):
+        raise ValueError(f"{name} must be in [0, {MASS_MAX:g}] kg, got {_fmt(mass)}")
+    return arr
+
+
+def check_facets(facets, name: str = "facets") -> int:
+    """Facets of a polyhedral cone: an integer in ``[3, FACETS_MAX]``."""
+    return validate.integer(name, facets, 3, FACETS_MAX)
+
+
+def _num(x) -> str:
+    """A number as given: the shortest repr (``100.0000001``, ``1e+308``), no trailing ``.0``."""
+    if isinstance(x, (int, np.integer)) and not isinstance(x, bool):
+        return str(int(x))
+    try:
+        text = repr(float(x))
+    except (TypeError, ValueError):
+        return _show(x)
+    return text[:-2] if text.endswith(".0") else text
+
+
+def _fmt(value) -> str:
+    arr = np.asarray(value)
+    if arr.ndim == 0:
+        return _num(value)
+    if arr.dtype.kind in "iuf":
+        return np.array2string(arr, precision=6, separator=", ", threshold=8)
+    return _show(value)
 
 
 # ----------------------------------------------------------------- geometry, Eq. (16)
 
 def _unit_vectors(alpha, beta):
-    """Outward unit normals on the sphere, shape ``alpha.shape + (3,)``."""
+    """Outward unit normals on the sphere (unit points, Eq. 16), shape ``alpha.shape + (3,)``."""
     sa, ca = np.sin(alpha), np.cos(alpha)
     return np.stack([sa * np.cos(beta), sa * np.sin(beta), ca], axis=-1)
+
+
+@dataclass(frozen=True, eq=False)
+class Contacts:
+    """Checked contact angles (rad, shape ``(..., n)``) and what follows from them on the unit sphere.
+
+    Made by :func:`contacts`, which checks the angles once; the other modules
+    (:mod:`softgrasp.force`, :mod:`softgrasp.quality`) work from it. Lengths are
+    in units of the radius ``A``: ``points`` are unit vectors and the torque rows
+    of ``G`` are ``u x f`` (multiply by ``A`` for N m).
+    """
+
+    alpha: np.ndarray
+    beta: np.ndarray
+
+    @property
+    def n(self) -> int:
+        return self.alpha.shape[-1]
+
+    @cached_property
+    def points(self):
+        """Unit contact points, Eq. (16) with ``A = 1``: ``(..., n, 3)``."""
+        return _unit_vectors(self.alpha, self.beta)
+
+    @cached_property
+    def frames(self):
+        """Contact frames ``[t1 t2 n]``, ``(..., n, 3, 3)`` (see :func:`contact_frames`)."""
+        return _contact_frames(self.alpha, self.beta)
+
+    def G(self, variant: str = "corrected"):
+        """Grasp matrix of Eq. (17) on the unit sphere, ``(..., 6, 3n)``."""
+        return _grasp_matrix(self.points, validate.choice("variant", variant, VARIANTS))
+
+    @cached_property
+    def wrench_map(self):
+        """``G R_c`` of Eq. (12) (corrected ``G``, unit sphere): local contact forces to the wrench, ``(..., 6, 3n)``."""
+        G = self.G().reshape(self.alpha.shape[:-1] + (6, self.n, 3))
+        return np.einsum("...rnj,...njk->...rnk", G, self.frames).reshape(G.shape[:-3] + (6, 3 * self.n))
+
+    def eta(self, variant: str = "corrected"):
+        """eta of Eq. (15) on the unit sphere (multiply by ``A^3``), shape ``(...)``."""
+        return _eta_unit(self.alpha, self.beta, validate.choice("variant", variant, VARIANTS))
+
+
+def contacts(alpha, beta) -> Contacts:
+    """:class:`Contacts` of checked angles (rad); see :func:`check_angles`."""
+    return Contacts(*check_angles(alpha, beta))
 
 
 def contact_points(alpha, beta, radius):
@@ -69,7 +201,20 @@ def contact_points(alpha, beta, radius):
 
 def skew(r):
     """The cross-product matrix ``[r]x`` with ``[r]x f = r x f``, shape ``r.shape + (3,)``."""
-    r = np.asarray(r, dtype=float)
+    r = check_points("r", r, min_ndim=1)
+    return _skew(r)
+
+
+def check_points(name: str, points, min_ndim: int = 2) -> np.ndarray:
+    """Finite real points with a last axis of 3 (and at least ``min_ndim`` axes)."""
+    points = check_real(name, points)
+    if points.ndim < min_ndim or points.shape[-1] != 3:
+        want = "(..., 3)" if min_ndim == 1 else "(..., n, 3)"
+        raise ValueError(f"{name} must have shape {want}, got {points.shape}")
+    return points
+
+
+def _skew(r):
     x, y, z = r[..., 0], r[..., 1], r[..., 2]
     o = np.zeros_like(x)
     return np.stack([np.stack([o, -z, y], -1),
@@ -84,9 +229,13 @@ def cross_matrix(r, variant: str = "corrected"):
     (see the errata page). Only ``corrected`` maps forces to torques.
     """
     validate.choice("variant", variant, VARIANTS)
-    R = skew(r)
+    return _cross_matrix(check_points("r", r, min_ndim=1), variant)
+
+
+def _cross_matrix(r, variant):
+    R = _skew(r)
     if variant == "printed":
-        R[..., 2, 0] = np.asarray(r, dtype=float)[..., 1]  # Eq. (8) as printed: +y
+        R[..., 2, 0] = r[..., 1]  # Eq. (8) as printed: +y
     return R
 
 
@@ -97,10 +246,14 @@ def grasp_matrix(points, variant: str = "corrected"):
     ``f = (f_1, ..., f_n)`` in the object frame is the net wrench
     ``(sum f_i, sum r_i x f_i)`` about the sphere's centre.
     """
-    points = validate.finite("points", points)
+    validate.choice("variant", variant, VARIANTS)
+    return _grasp_matrix(check_points("points", points), variant)
+
+
+def _grasp_matrix(points, variant="corrected"):
     n = points.shape[-2]
     top = np.broadcast_to(np.eye(3), points.shape[:-2] + (n, 3, 3))
-    bottom = cross_matrix(points, variant)
+    bottom = _cross_matrix(points, variant)
     blocks = np.concatenate([top, bottom], axis=-2)  # (..., n, 6, 3): Eq. (7)
     return np.moveaxis(blocks, -3, -2).reshape(points.shape[:-2] + (6, 3 * n))
 
@@ -112,6 +265,13 @@ def eta_of_G(G):
 
     Equal to the product of the singular values of ``G``; zero when ``G`` is rank-deficient.
     """
+    G = check_real("G", G)
+    if G.ndim < 2 or G.shape[-2] != 6:
+        raise ValueError(f"G must have shape (..., 6, m), got {G.shape}")
+    return _eta_of_G(G)
+
+
+def _eta_of_G(G):
     sign, logdet = np.linalg.slogdet(G @ np.swapaxes(G, -1, -2))
     return np.where(sign > 0, np.exp(0.5 * logdet), 0.0)
 
@@ -154,7 +314,8 @@ def _eta_corrected_chunk(alpha_T, beta_T):
     return n ** 1.5 * np.sqrt(np.maximum(det, 0.0))
 
 
-def _eta_corrected(alpha, beta, radius):
+def _eta_corrected(alpha, beta):
+    """eta / A^3 (Eq. 15, corrected G) of checked angles, shape ``alpha.shape[:-1]``."""
     shape = alpha.shape[:-1]
     a = np.ascontiguousarray(alpha.reshape(-1, alpha.shape[-1]).T)
     b = np.ascontiguousarray(beta.reshape(-1, beta.shape[-1]).T)
@@ -177,7 +338,15 @@ def _eta_corrected(alpha, beta, radius):
     else:
         for s in starts:
             work(s)
-    return out.reshape(shape) * radius ** 3
+    return out.reshape(shape)
+
+
+def _eta_unit(alpha, beta, variant):
+    """eta of checked angles on the unit sphere; ``eta(A) = A^3 eta(1)`` for both variants
+    (every entry of ``R_n`` in Eq. 8, printed or corrected, is linear in the point)."""
+    if variant == "corrected":
+        return _eta_corrected(alpha, beta)
+    return _eta_of_G(_grasp_matrix(_unit_vectors(alpha, beta), variant))
 
 
 def eta(alpha, beta, radius, variant: str = "corrected"):
@@ -197,13 +366,13 @@ def eta(alpha, beta, radius, variant: str = "corrected"):
     ``G`` gives eta up to about ``sqrt(eps) n^3 A^3`` (1e-6 A^3 for four contacts)
     rather than 0, in this closed form and in ``slogdet`` alike (two contacts,
     always rank-deficient with the corrected ``G``, return exactly 0).
+
+    Both variants are computed on the unit sphere and scaled by ``A^3``, so
+    nothing overflows or underflows over :data:`RADIUS_RANGE`.
     """
     validate.choice("variant", variant, VARIANTS)
     alpha, beta = check_angles(alpha, beta)
-    radius = check_radius(radius)
-    if variant == "corrected":
-        return _eta_corrected(alpha, beta, radius)
-    return eta_of_G(grasp_matrix(radius * _unit_vectors(alpha, beta), variant))
+    return _eta_unit(alpha, beta, variant) * check_radius(radius) ** 3
 
 
 def eta_upper_bound(n_contacts: int, radius) -> float:
@@ -240,6 +409,8 @@ def eta_optimum(n_contacts: int, radius, hemisphere: bool) -> float:
     """
     n = validate.integer("n_contacts", n_contacts, MIN_FINGERS, MAX_FINGERS)
     A = check_radius(radius)
+    if not isinstance(hemisphere, (bool, np.bool_)):
+        raise ValueError(f"hemisphere must be True or False, got {_show(hemisphere)}")
     if hemisphere:
         if n < 3:
             raise ValueError(f"n_contacts must be >= 3 for the closed-form hemisphere optimum, got {n}")
@@ -251,7 +422,7 @@ def eta_optimum(n_contacts: int, radius, hemisphere: bool) -> float:
     return eta_upper_bound(n, A)
 
 
-# ------------------------------------------------------- contact frames, Eqs. (13)-(14)
+# ------------------------------------------------------------ contact frames, Eq. (13)
 
 def contact_frames(alpha, beta):
     """Contact frames ``[t1 t2 n]`` as columns, shape ``alpha.shape + (3, 3)``; Eq. (13).
@@ -260,7 +431,10 @@ def contact_frames(alpha, beta):
     ``t1 = e_beta = (-sin b, cos b, 0)``, ``t2 = e_alpha = (cos a cos b, cos a sin b,
     -sin a)``; the frame is right-handed and defined at the poles too.
     """
-    alpha, beta = check_angles(alpha, beta)
+    return _contact_frames(*check_angles(alpha, beta))
+
+
+def _contact_frames(alpha, beta):
     sa, ca, sb, cb = np.sin(alpha), np.cos(alpha), np.sin(beta), np.cos(beta)
     t1 = np.stack([-sb, cb, np.zeros_like(sb)], -1)
     t2 = np.stack([ca * cb, ca * sb, -sa], -1)
@@ -268,239 +442,16 @@ def contact_frames(alpha, beta):
     return np.stack([t1, t2, n], axis=-1)
 
 
-def friction_cone(mu, facets: int = 8, cone: str = "inner"):
-    """Polyhedral Coulomb cone of Eq. (14) in the contact frame: ``(D, rhs)``.
+# ----------------------------------------------- names that moved to force.py and quality.py
 
-    A local force ``f = (f_t1, f_t2, f_n)`` is inside when ``D @ f <= 0``; ``D`` has
-    one row per facet, ``[cos p_j, sin p_j, -mu_j]``. ``inner``: the inscribed
-    polygon with vertices at ``2 pi j / m`` (an inner, conservative
-    approximation; its smallest friction coefficient is ``mu cos(pi/m)``).
-    ``outer``: the circumscribed polygon (facets tangent at ``2 pi j / m``; its
-    largest coefficient is ``mu / cos(pi/m)``).
-    """
-    mu = float(validate.positive("mu", mu))
-    m = validate.integer("facets", facets, 3)
-    validate.choice("cone", cone, CONES)
-    if cone == "inner":
-        phi, mu_f = 2 * np.pi * (np.arange(m) + 0.5) / m, mu * np.cos(np.pi / m)
-    else:
-        phi, mu_f = 2 * np.pi * np.arange(m) / m, mu
-    return np.column_stack([np.cos(phi), np.sin(phi), np.full(m, -mu_f)])
+_MOVED = {"force": ("MinForce", "SolverError", "min_grasp_force", "min_normal_force", "hold_socp",
+                    "friction_cone"),
+          "quality": ("primitive_wrenches", "epsilon", "singular_values", "quality", "cone_edges")}
 
 
-def cone_edges(mu, facets: int = 8):
-    """Edges of the inscribed cone with unit normal force: ``(m, 3)`` local forces."""
-    mu = float(validate.positive("mu", mu))
-    m = validate.integer("facets", facets, 3)
-    phi = 2 * np.pi * np.arange(m) / m
-    return np.column_stack([mu * np.cos(phi), mu * np.sin(phi), np.ones(m)])
-
-
-# ------------------------------------------------------------ minimum grasp force
-
-@dataclass
-class MinForce:
-    """Result of :func:`min_grasp_force`.
-
-    ``max_normal_force`` (N) is ``inf`` when ``feasible`` is False. ``forces``
-    are the contact forces in their contact frames ``(t1, t2, n)``, ``forces_world``
-    in the object frame; ``residual`` is ``|G f - w|_inf`` of Eq. (12).
-    """
-
-    feasible: bool
-    max_normal_force: float
-    forces: np.ndarray | None = None
-    forces_world: np.ndarray | None = None
-    residual: float = float("nan")
-    message: str = ""
-    facets: int = 8
-    cone: str = "inner"
-    wrench: np.ndarray = field(default_factory=lambda: np.zeros(6))
-
-
-def _check_load(mass, mu):
-    mass = float(validate.nonnegative("mass", mass))
-    mu = float(validate.positive("mu", mu))
-    return mass, mu
-
-
-def min_grasp_force(alpha, beta, radius, mass, mu, facets: int = 8, cone: str = "inner",
-                    g: float = G_EARTH) -> MinForce:
-    """Smallest possible largest normal force that holds a sphere of ``mass`` (kg) against gravity.
-
-    Solves the linear program (HiGHS, through ``scipy.optimize.linprog``)::
-
-        minimise t  over  f_1..f_n (contact frames), t
-        subject to  G R_c f = w = (0, 0, m g, 0, 0, 0)     # Eq. (12): balance the weight
-                    D f_i <= 0                             # Eq. (14), polyhedral cone
-                    0 <= f_in <= t                         # pushing contacts, F_jnz >= 0
-
-    with ``G`` of Eq. (17) (corrected cross-product matrix: the physics needs
-    the true torque) and ``R_c`` the contact frames. The object's centre of mass
-    is the sphere's centre.
-
-    How far from the exact (circular) cone: with ``cone='inner'`` every force
-    used is inside the exact cone, so the result is an upper bound; the
-    inscribed polygon never has less than ``mu cos(pi/m)`` of friction (7.6 %
-    less at the default 8 facets), so the result is at most the exact cone's
-    minimum force at ``mu cos(pi/m)``. ``cone='outer'`` gives the matching lower
-    bound; the exact value lies between the two. Where the needed friction
-    points along a polygon vertex (e.g. the vertical at equatorial contacts, for
-    ``m`` a multiple of 4) the inner result is exact.
-
-    A grasp that cannot hold the object returns ``feasible=False`` with the
-    solver's reason, not an exception. ``alpha``, ``beta`` (rad) of shape ``(n,)``.
-    """
-    alpha, beta = check_angles(alpha, beta)
-    if alpha.ndim != 1:
-        raise ValueError("alpha and beta must be one grasp, shape (n,); use min_normal_force for a batch")
-    radius = check_radius(radius)
-    mass, mu = _check_load(mass, mu)
-    D = friction_cone(mu, facets, cone)
-    n, m = alpha.shape[0], D.shape[0]
-    Rc = contact_frames(alpha, beta)  # (n, 3, 3)
-    G = grasp_matrix(radius * _unit_vectors(alpha, beta))  # (6, 3n)
-    Geq = G @ block_diag(*Rc)  # Eq. (12): F_h = G . F_jn . T_c
-    w = np.array([0.0, 0.0, mass * g, 0.0, 0.0, 0.0])
-    nv = 3 * n + 1
-    A_eq = np.hstack([Geq, np.zeros((6, 1))])
-    A_ub = np.zeros((n * m + n, nv))
-    for i in range(n):
-        A_ub[i * m:(i + 1) * m, 3 * i:3 * i + 3] = D  # Eq. (14)
-        A_ub[n * m + i, 3 * i + 2] = 1.0
-        A_ub[n * m + i, -1] = -1.0  # f_in <= t
-    bounds = [(None, None), (None, None), (0.0, None)] * n + [(0.0, None)]
-    c = np.zeros(nv)
-    c[-1] = 1.0
-    res = linprog(c, A_ub=A_ub, b_ub=np.zeros(n * m + n), A_eq=A_eq, b_eq=w, bounds=bounds,
-                  method="highs-ds", options={"primal_feasibility_tolerance": 1e-10,
-                                              "dual_feasibility_tolerance": 1e-10})
-    if res.status != 0:
-        return MinForce(False, float("inf"), message=res.message, facets=m, cone=cone, wrench=w)
-    x = _refine(res.x, A_eq, w, A_ub, bounds)
-    f = x[:-1].reshape(n, 3)
-    fw = np.einsum("nij,nj->ni", Rc, f)
-    resid = float(np.max(np.abs(Geq @ x[:-1] - w)))
-    return MinForce(True, float(f[:, 2].max()), f, fw, resid, res.message, m, cone, w)
-
-
-def _refine(x, A_eq, b_eq, A_ub, bounds, tol=1e-7):
-    """Polish an LP vertex: the smallest change that makes the equalities and the active
-    inequalities and bounds exact (HiGHS meets them to its tolerance, ~1e-10 relative)."""
-    active = A_ub[np.abs(A_ub @ x) <= tol * max(1.0, np.abs(x).max())]
-    lo = np.array([b[0] if b[0] is not None else -np.inf for b in bounds])
-    at_bound = np.flatnonzero(np.abs(x - lo) <= tol * max(1.0, np.abs(x).max()))
-    M = np.vstack([A_eq, active, np.eye(len(x))[at_bound]])
-    rhs = np.concatenate([b_eq, np.zeros(len(active)), lo[at_bound]])
-    dx = np.linalg.lstsq(M, rhs - M @ x, rcond=None)[0]
-    x2 = x + dx
-    ok = (np.max(np.abs(A_eq @ x2 - b_eq)) <= np.max(np.abs(A_eq @ x - b_eq))
-          and np.all(A_ub @ x2 <= max(1e-12, np.max(A_ub @ x))))
-    return x2 if ok else x
-
-
-def min_normal_force(alpha, beta, radius, mass, mu, facets: int = 8, cone: str = "inner",
-                     g: float = G_EARTH):
-    """:func:`min_grasp_force`'s ``max_normal_force`` (N) over a batch ``(..., n)``; ``inf`` if infeasible."""
-    alpha, beta = check_angles(alpha, beta)
-    flat_a = alpha.reshape(-1, alpha.shape[-1])
-    flat_b = beta.reshape(-1, beta.shape[-1])
-    out = np.array([min_grasp_force(a, b, radius, mass, mu, facets, cone, g).max_normal_force
-                    for a, b in zip(flat_a, flat_b)])
-    return out.reshape(alpha.shape[:-1])
-
-
-# ------------------------------------------------------------------ quality metrics
-
-def primitive_wrenches(alpha, beta, radius, mu, facets: int = 8):
-    """Wrenches of unit-normal-force cone edges, ``(n, m, 6)``: ``(f, (r x f) / A)``.
-
-    Torques are divided by the radius ``A`` so that force and torque rows
-    share a unit and the metric does not depend on the object's size.
-    """
-    alpha, beta = check_angles(alpha, beta)
-    radius = check_radius(radius)
-    edges = cone_edges(mu, facets)  # (m, 3) local
-    f = np.einsum("nij,mj->nmi", contact_frames(alpha, beta), edges)
-    u = _unit_vectors(alpha, beta)[:, None, :]
-    return np.concatenate([f, np.cross(u, f)], axis=-1)  # r x f / A = u x f
-
-
-def _epsilon_of_points(points) -> float:
-    """Radius of the largest origin-centred ball inside the hull of ``points`` (0 if none)."""
-    if np.linalg.matrix_rank(points - points.mean(0), tol=1e-9) < points.shape[1]:
-        return 0.0
-    try:
-        hull = ConvexHull(points)
-    except QhullError:
-        return 0.0
-    # Facets satisfy normal . x + offset <= 0 inside; the origin's distance is -offset.
-    d = -hull.equations[:, -1]
-    return float(max(0.0, d.min()))
-
-
-def _hull_vertices(points):
-    try:
-        return points[ConvexHull(points).vertices]
-    except QhullError:
-        return points
-
-
-def epsilon(alpha, beta, radius, mu, facets: int = 8, norm: str = "l1") -> float:
-    """Ferrari-Canny epsilon: the largest wrench ball inside the grasp wrench space.
-
-    ``l1``: hull of the union of the primitive wrenches (sum of normal forces
-    <= 1). ``linf``: their Minkowski sum over contacts (each normal force <= 1),
-    built contact by contact, keeping only hull vertices. Zero for a grasp that
-    is not force-closure (the origin is not strictly inside). Dimensionless
-    (torques divided by the radius, forces per unit normal force).
-
-    Cost: the L-infinity hull grows as ``facets ** n`` before pruning (measured:
-    about 6 s for four contacts with 8 facets, 0.1 s with 4; 14 s for eight
-    contacts with 4 facets); the L1 hull stays in milliseconds.
-    Ferrari & Canny, "Planning optimal grasps", ICRA 1992.
-    """
-    validate.choice("norm", norm, ("l1", "linf"))
-    W = primitive_wrenches(alpha, beta, radius, mu, facets)
-    if norm == "l1":
-        return _epsilon_of_points(W.reshape(-1, 6))
-    acc = W[0]
-    for Wi in W[1:]:
-        acc = (acc[:, None, :] + Wi[None, :, :]).reshape(-1, 6)
-        acc = _hull_vertices(acc)
-    return _epsilon_of_points(acc)
-
-
-def singular_values(alpha, beta, radius, scaled: bool = True):
-    """Singular values of ``G`` (Eq. 17), largest first; ``scaled`` divides the torque rows by ``A``."""
-    alpha, beta = check_angles(alpha, beta)
-    radius = check_radius(radius)
-    G = grasp_matrix(radius * _unit_vectors(alpha, beta))
-    if scaled:
-        G = G.copy()
-        G[..., 3:, :] /= radius
-    return np.linalg.svd(G, compute_uv=False)
-
-
-def quality(alpha, beta, radius, mu=None, mass=None, variant: str = "corrected", facets: int = 8) -> dict:
-    """Every metric of one grasp, as a dictionary (SI units).
-
-    Always: ``eta`` (Eq. 15, the given variant, radius in m),
-    ``min_singular_value`` and ``isotropy`` (sigma_min / sigma_max) of ``G``
-    with its torque rows divided by the radius. With ``mu``: ``epsilon_l1``,
-    ``epsilon_linf``. With ``mu`` and ``mass``: ``min_normal_force_n`` and
-    ``feasible``.
-    """
-    alpha, beta = check_angles(alpha, beta)
-    out = {"eta": float(eta(alpha, beta, radius, variant))}
-    s = singular_values(alpha, beta, radius)
-    out["min_singular_value"] = float(s[-1])
-    out["isotropy"] = float(s[-1] / s[0])
-    if mu is not None:
-        out["epsilon_l1"] = epsilon(alpha, beta, radius, mu, facets, "l1")
-        out["epsilon_linf"] = epsilon(alpha, beta, radius, mu, facets, "linf")
-        if mass is not None:
-            r = min_grasp_force(alpha, beta, radius, mass, mu, facets)
-            out["min_normal_force_n"] = r.max_normal_force
-            out["feasible"] = r.feasible
-    return out
+def __getattr__(name):
+    """``grasp.min_grasp_force``, ``grasp.quality``, ...: the force and quality names, imported on first use."""
+    for module, names in _MOVED.items():
+        if name in names:
+            return getattr(importlib.import_module(f"softgrasp.{module}"), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -1,13 +1,17 @@
 """``softgrasp run-notebooks``: execute the book's notebooks (see :mod:`softgrasp.runner`).
 
-Bad flags (an ``--only`` name not in ``notebooks/index.txt``) exit 2 with one
-line naming the flag and the valid names; a failing notebook exits 1 with one
+Bad flags (an ``--only`` name not in ``notebooks/index.txt``; a path flag that
+is not an existing folder, lies under a file or cannot be written) exit 2
+with one line naming the flag, before anything runs; a failing notebook exits 1 with one
 line naming the notebook, the cell and the error.
 """
 
 from __future__ import annotations
 
+import os
 import sys
+import tempfile
+from pathlib import Path
 
 from softgrasp import runner
 
@@ -39,7 +43,42 @@ def register(subparsers) -> None:
     p.set_defaults(func=_run)
 
 
+def _writable_folder(flag: str, path, what: str = "a folder") -> None:
+    """``path`` is a folder that exists or can be made, and can be written (else one line naming ``flag``)."""
+    path = Path(path).resolve()
+    if path.exists() and not path.is_dir():
+        raise ValueError(f"{flag} must be {what}, got the file {path}")
+    ancestor = next(p for p in (path, *path.parents) if p.exists())
+    if not ancestor.is_dir():
+        raise ValueError(f"{flag} must be {what}, got {path}, which lies under the file {ancestor}")
+    try:  # os.access says yes to root everywhere; a probe file tells the truth
+        with tempfile.TemporaryFile(dir=ancestor):
+            pass
+    except OSError as exc:
+        raise ValueError(f"{flag} must be {what} that can be written, got {path} "
+                         f"({ancestor}: {exc.strerror or exc})") from None
+
+
+def check_paths(args) -> None:
+    """Check every path flag before anything runs: ``ValueError`` naming the flag (exit 2)."""
+    nb = Path(args.notebooks_dir or runner.NOTEBOOKS_DIR).resolve()
+    if not nb.is_dir():
+        raise ValueError(f"--notebooks-dir must be an existing folder, got {nb}")
+    if not (nb / runner.INDEX_NAME).is_file():
+        raise ValueError(f"--notebooks-dir must hold {runner.INDEX_NAME}, got {nb}")
+    output = Path(args.output_dir or runner.OUTPUT_DIR)
+    _writable_folder("--output-dir", output)
+    _writable_folder("--results-dir", args.results_dir or runner.default_results_dir(args.quick))
+    toc = Path(args.toc).resolve() if args.toc else output.resolve().parent / "_toc.yml"
+    if toc.is_dir():
+        raise ValueError(f"--toc must be a file, got the folder {toc}")
+    if toc.exists() and not os.access(toc, os.W_OK):
+        raise ValueError(f"--toc must be a file that can be written, got {toc}")
+    _writable_folder("--toc", toc.parent, "a file in a folder")
+
+
 def _run(args) -> int:
+    check_paths(args)
     try:
         done = runner.run(only=args.only, quick=args.quick, output_dir=args.output_dir,
                           results_dir=args.results_dir, notebooks_dir=args.notebooks_dir,
