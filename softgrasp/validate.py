@@ -14,10 +14,14 @@ import numpy as np
 
 
 def fmt(value) -> str:
-    """``value`` for an error message: ``%g`` for a number, a short numpy print for an array, ``repr`` otherwise."""
+    """``value`` for an error message, as given: the shortest repr of a number (``100.0000001``,
+    not ``100``; ``1e+308``; no trailing ``.0``), a short numpy print for an array, ``repr`` otherwise."""
     arr = np.asarray(value)
     if arr.ndim == 0:
-        return f"{arr.item():g}" if np.issubdtype(arr.dtype, np.number) else repr(value)
+        if not np.issubdtype(arr.dtype, np.number):
+            return repr(value)
+        text = repr(arr.item())
+        return text[:-2] if text.endswith(".0") else text
     return np.array2string(arr, precision=6, separator=", ", threshold=8)
 
 
@@ -64,7 +68,7 @@ def interval(name: str, lo, hi, lo_allowed: float, hi_allowed: float, unit: str 
     a, b = float(pair[0]), float(pair[1])
     if a < lo_allowed or b > hi_allowed or not a < b:
         raise ValueError(
-            f"{name} must be LO HI with {lo_allowed:g} <= LO < HI <= {hi_allowed:g}{u}, got {a:g} {b:g}"
+            f"{name} must be LO HI with {lo_allowed:g} <= LO < HI <= {hi_allowed:g}{u}, got {fmt(a)} {fmt(b)}"
         )
     return a, b
 
