@@ -3,7 +3,8 @@
 Each chapter notebook ends with :func:`save_chapter`: one JSON file per chapter
 in ``results_dir`` holding the parameters it ran with (read from the chapter's
 ``parameters`` cell and its namespace, not retyped), the library versions and
-one entry per paper claim it checks (our value, tolerance, verdict). The
+one entry per paper claim it checks (our value, tolerance, verdict), each made by
+:func:`softgrasp.verdict.judge` or :func:`softgrasp.verdict.compare`. The
 scorecard page reads these files beside ``data/paper/claims.csv``.
 
 Files carry no time stamps, so the same seed and parameters give the same
@@ -21,8 +22,6 @@ from importlib import metadata
 from pathlib import Path
 
 import numpy as np
-
-VERDICTS = ("reproduced", "differs", "not reproducible")
 
 _LIBS = ("numpy", "scipy", "deap", "matplotlib")
 
@@ -91,21 +90,6 @@ def provenance(parameters: dict | None = None) -> dict:
         except metadata.PackageNotFoundError:
             pass
     return {"versions": versions, "parameters": dict(parameters or {})}
-
-
-def claim(claim_id: str, our_value, verdict: str, tolerance: str, note: str = "", unit: str = "") -> dict:
-    """One scorecard entry: ``verdict`` is one of :data:`VERDICTS`."""
-    if verdict not in VERDICTS:
-        raise ValueError(f"verdict must be one of {', '.join(VERDICTS)}, got {verdict!r}")
-    return {"id": claim_id, "our_value": our_value, "unit": unit, "tolerance": tolerance,
-            "verdict": verdict, "note": note}
-
-
-def compare(claim_id: str, ours: float, paper: float, rel_tol: float, note: str = "", unit: str = "") -> dict:
-    """A numeric claim: reproduced when ``|ours - paper| <= rel_tol * |paper|``, else differs."""
-    ok = abs(ours - paper) <= rel_tol * abs(paper)
-    return claim(claim_id, float(ours), "reproduced" if ok else "differs",
-                 f"relative {rel_tol:g}", note, unit)
 
 
 NOT_RECORDED = ("results_dir",)
