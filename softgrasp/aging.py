@@ -282,7 +282,7 @@ def damaged(model: FingerModel, D: float) -> FingerModel:
 
 def fatigue_damaged(model: FingerModel, cycles, pressure, law: FatigueLaw | None = None,
                     loss: StiffnessLoss | None = None) -> FingerModel:
-    """The finger after ``cycles`` ventilations at ``pressure`` (Pa): life from ``law``, stiffness loss from ``loss``."""
+    """The finger after ``cycles`` ventilations at ``pressure`` (Pa): life from ``law``, stiffness from ``loss``."""
     _single(model, "fatigue_damaged")
     law = law or FatigueLaw()
     loss = loss or StiffnessLoss()

@@ -90,7 +90,7 @@ def to_fig14(points, length):
     return -(p[..., 0] + length), p[..., 2]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Beam:
     """The bending model's state: the length-averaged sections of one or more geometries (softgrasp model).
 
@@ -138,8 +138,9 @@ class Beam:
         k_bend = max_bend / L
         k_stretch = (material.max_stretch - 1.0) / smax
         k_lim = np.minimum(k_bend, k_stretch)
-        beam = cls(material, fibre_mode, pressure_limit, max_bend, s, w, L, EI, mp, smax, K0, k_lim, k_bend <= k_stretch,
-                   mp * np.nan, mp * np.nan)
+        unset = mp * np.nan
+        beam = cls(material, fibre_mode, pressure_limit, max_bend, s, w, L, EI, mp, smax, K0, k_lim,
+                   k_bend <= k_stretch, unset, unset)
         p_geo = beam.take(None if single else np.arange(len(geoms))).moment(k_lim) / mp
         return replace(beam, p_geo=p_geo, p_max=np.minimum(pressure_limit, p_geo))
 
@@ -178,8 +179,8 @@ class Beam:
         P = self.material.stress_eps(eps, self.fibre_mode)
         return np.sum(w * P * s, axis=-1) + self.EI * k
 
-    def contact(self, R, a, m0):
-        """``M(k_c)`` (N m) and the tip's lever (m) at a sphere contact (``radius``, ``alpha``, ``mount_angle``; checked here)."""
+    def contact_terms(self, R, a, m0):
+        """``M(k_c)`` (N m) and the tip's lever (m) at a sphere contact (radius ``R``, angle ``a``, mount ``m0``)."""
         th = contact.wrap_angle(self.L, R, a, m0)
         return self.moment(th / self.L), contact.lever(self.L, th)
 
@@ -317,7 +318,7 @@ class FingerModel:
         return beam.L * k  # Eq. (4)
 
     def linear_bending_angle(self, pressure) -> np.ndarray:
-        """The small-curvature linear solution ``theta = L m_p P / K0`` (rad): the limit of :meth:`bending_angle` as P -> 0."""
+        """The small-curvature linear solution ``theta = L m_p P / K0`` (rad): :meth:`bending_angle` as P -> 0."""
         (P,), beam = self._enter(pressure)
         return beam.L * beam.mp * validate.nonnegative("pressure", P) / beam.K0
 
@@ -373,7 +374,7 @@ class FingerModel:
         return lam * P / self.material.volume_ratio(lam, self.fibre_mode)
 
     def top_energy_density(self, pressure) -> np.ndarray:
-        """Strain energy density (J/m^3) of the outermost fibre, the largest in the finger (virgin if Mullins-softened)."""
+        """Strain energy density (J/m^3) of the outermost fibre, the finger's largest (virgin if Mullins-softened)."""
         return self.material.energy_eps(self.top_stretch(pressure) - 1.0, self.fibre_mode)
 
     # ------------------------------------------------------------------ forces (softgrasp.contact)
@@ -394,7 +395,7 @@ class FingerModel:
     def touch_pressure(self, radius, alpha, mount_angle=0.0) -> np.ndarray:
         """Pressure (Pa) at which the freely closing finger first touches the sphere: ``M(k_c) / m_p``."""
         (R, a, m0), beam = self._enter(radius, alpha, mount_angle)
-        return beam.contact(R, a, m0)[0] / beam.mp
+        return beam.contact_terms(R, a, m0)[0] / beam.mp
 
     def contact_force(self, pressure, radius, alpha, mount_angle=0.0) -> np.ndarray:
         """Normal contact force (N) of the tip on a sphere of ``radius`` (m) at contact angle ``alpha`` (rad).
@@ -402,12 +403,12 @@ class FingerModel:
         Zero below the touch pressure; ``(P m_p - M(k_c)) / (L sinc theta_c)`` above (softgrasp model).
         """
         (P, R, a, m0), beam = self._enter(pressure, radius, alpha, mount_angle, pressure=True)
-        return contact.force(P * beam.mp, *beam.contact(R, a, m0))
+        return contact.force(P * beam.mp, *beam.contact_terms(R, a, m0))
 
     def max_contact_force(self, radius, alpha, mount_angle=0.0) -> np.ndarray:
         """Largest contact force (N) the finger reaches at this contact within its valid pressure range."""
         (R, a, m0), beam = self._enter(radius, alpha, mount_angle)
-        return contact.force(beam.p_max * beam.mp, *beam.contact(R, a, m0))
+        return contact.force(beam.p_max * beam.mp, *beam.contact_terms(R, a, m0))
 
     def pressure_for_force(self, force, radius, alpha, mount_angle=0.0) -> np.ndarray:
         """Ventilation pressure (Pa) at which the finger presses on the sphere with normal ``force`` (N, > 0).
@@ -418,7 +419,7 @@ class FingerModel:
         """
         (F, R, a, m0), beam = self._enter(force, radius, alpha, mount_angle)
         F = validate.positive("force", F)
-        return contact.pressure_for_force(F, *beam.contact(R, a, m0), beam.mp, beam.p_max)
+        return contact.pressure_for_force(F, *beam.contact_terms(R, a, m0), beam.mp, beam.p_max)
 
 
 def finger_model(material="paper", channel: str = "step", **geometry) -> FingerModel:

@@ -133,7 +133,9 @@ def test_softer_material_bends_more(f, channel):
     m = finger_model("paper", channel)
     P = f * 80e3
     th = float(m.bending_angle(P))
-    for softer in (m.with_material(M.preset("paper").scaled(0.7)), aging.damaged(m, 0.1), aging.mullins_softened(m, 80e3)):
+    softer_fingers = (m.with_material(M.preset("paper").scaled(0.7)), aging.damaged(m, 0.1),
+                      aging.mullins_softened(m, 80e3))
+    for softer in softer_fingers:
         assert float(softer.bending_angle(P)) > th
     eco = finger_model("ecoflex-00-30", channel)
     P2 = min(P, eco.max_pressure)
@@ -147,6 +149,18 @@ def test_mullins_and_fatigue_damage_grow_with_their_causes(paper):
     life = float(aging.fatigue_life(paper, 80e3))
     bends = [float(aging.fatigue_damaged(paper, n * life, 80e3).bending_angle(P)) for n in (0.0, 0.3, 1.0)]
     assert bends[0] == pytest.approx(float(paper.bending_angle(P))) and bends[0] < bends[1] < bends[2]
+
+
+def test_aged_fingers_are_functions_of_a_model(paper):
+    batch = FingerModel([FingerGeometry(), FingerGeometry(channel="sine")], "paper")
+    for make in (lambda: aging.mullins_softened(batch, 30e3), lambda: aging.fatigue_damaged(batch, 10.0, 30e3)):
+        with pytest.raises(ValueError, match="geometry must be a single FingerGeometry"):
+            make()
+    with pytest.raises(TypeError):
+        aging.life_extension(paper, 80e3)  # the reduction is the caller's (the paper's value lives in data/paper)
+    assert aging.damaged(paper, 0.0).bending_angle(30e3) == pytest.approx(float(paper.bending_angle(30e3)), rel=1e-14)
+    soft = aging.mullins_softened(paper, 1e9)  # clipped to the model's limit
+    assert soft.material.W_max == pytest.approx(float(paper.top_energy_density(paper.max_pressure)), rel=1e-14)
 
 
 def test_pressure_for_angle_round_trip(paper):

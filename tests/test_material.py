@@ -1,4 +1,4 @@
-"""The silicone, the strain-limiting layer, Mullins softening and fatigue: physics checks, and the material interface."""
+"""The material interface, the silicone, the strain-limiting layer, Mullins softening and fatigue: physics checks."""
 
 import math
 
@@ -203,3 +203,60 @@ def test_no_nan_anywhere_in_range():
         for mode in M.MODES:
             assert np.all(np.isfinite(m.nominal_stress(lam, mode))) and np.all(np.isfinite(m.tangent(lam, mode)))
     assert math.isfinite(M.preset("paper").initial_modulus)
+
+
+# ---------------------------------------------------------------- the interface
+
+INTERFACE_MATERIALS = {
+    "yeoh": Y.Yeoh((0.11e6, 0.02e6, 300.0)),
+    "yeoh printed": Y.Yeoh((0.11e6, 0.02e6, 300.0), variant="printed"),
+    "yeoh compressible": Y.Yeoh((0.11e6, 0.02e6), bulk_modulus=1e8),
+    "linear elastic": M.preset("table1-bottom"),
+    "mullins-softened": A.MullinsSoftened(base=M.preset("paper"), W_max=2e4),
+    "damaged": A.Damaged(base=M.preset("paper"), D=0.2),
+}
+
+
+@pytest.mark.parametrize("name", INTERFACE_MATERIALS)
+@pytest.mark.parametrize("mode", M.MODES)
+def test_every_material_implements_the_interface(name, mode):
+    m = INTERFACE_MATERIALS[name]
+    assert isinstance(m, M.MaterialLaw)
+    eps = np.array([0.0, 0.125, 0.25, 0.5]) * (0.01 if name == "linear elastic" else 1.0)
+    lam = 1.0 + eps
+    P, dP = m.stress_tangent_eps(eps, mode)
+    # the checked methods are the kernels at lambda - 1
+    np.testing.assert_allclose(m.nominal_stress(lam, mode), m.stress_eps(eps, mode), rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(P, m.stress_eps(eps, mode), rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(m.tangent(lam, mode), dP, rtol=1e-12)
+    np.testing.assert_allclose(m.energy(lam, mode), m.energy_eps(eps, mode), rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(m.cauchy_stress(lam, mode), lam * P / m.volume_ratio(lam, mode), rtol=1e-12, atol=1e-9)
+    # the tangent kernel is the derivative of the stress kernel
+    h = 1e-6 * (0.01 if name == "linear elastic" else 1.0)
+    fd = (m.stress_eps(eps + h, mode) - m.stress_eps(eps - h, mode)) / (2 * h)
+    np.testing.assert_allclose(dP, fd, rtol=1e-5, atol=1e-6 * abs(float(dP[0])))
+    if name != "mullins-softened":  # its energy is the virgin one (what drives the damage), not its own
+        dW = (m.energy_eps(eps + h, mode) - m.energy_eps(eps - h, mode)) / (2 * h)
+        np.testing.assert_allclose(dW, M.ENERGY_PER_STRESS[mode] * P, rtol=1e-5, atol=1e-9 * float(dP[0]))
+
+
+class _Delegate:
+    """A material that is no Material subclass: it only speaks the MaterialLaw protocol."""
+
+    def __init__(self, inner):
+        self.inner, self.name, self.density = inner, "delegate", inner.density
+        self.max_stretch, self.complex_step = inner.max_stretch, inner.complex_step
+
+    def __getattr__(self, attr):  # the kernels and the checked methods
+        return getattr(self.inner, attr)
+
+
+def test_the_finger_needs_nothing_but_the_protocol():
+    from softgrasp.finger import finger_model
+
+    duck = _Delegate(M.preset("paper"))
+    assert not isinstance(duck, M.Material)
+    P = np.linspace(0, 80e3, 9)
+    np.testing.assert_array_equal(finger_model(duck).bending_angle(P), finger_model("paper").bending_angle(P))
+    with pytest.raises(ValueError, match="material must be a MaterialLaw or one of paper"):
+        M.as_material(3.0)
