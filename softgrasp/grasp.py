@@ -118,24 +118,8 @@ def check_facets(facets, name: str = "facets") -> int:
     return validate.integer(name, facets, 3, FACETS_MAX)
 
 
-def _num(x) -> str:
-    """A number as given: the shortest repr (``100.0000001``, ``1e+308``), no trailing ``.0``."""
-    if isinstance(x, (int, np.integer)) and not isinstance(x, bool):
-        return str(int(x))
-    try:
-        text = repr(float(x))
-    except (TypeError, ValueError):
-        return _show(x)
-    return text[:-2] if text.endswith(".0") else text
-
-
 def _fmt(value) -> str:
-    arr = np.asarray(value)
-    if arr.ndim == 0:
-        return _num(value)
-    if arr.dtype.kind in "iuf":
-        return np.array2string(arr, precision=6, separator=", ", threshold=8)
-    return _show(value)
+    return validate.fmt(value) if np.asarray(value).dtype.kind in "iuf" else _show(value)
 
 
 # ----------------------------------------------------------------- geometry, Eq. (16)

@@ -5,7 +5,9 @@ import pytest
 from hypothesis import given, settings, strategies as st
 from scipy.spatial.transform import Rotation
 
-from softgrasp import grasp
+from scipy.spatial import ConvexHull, QhullError
+
+from softgrasp import force, grasp, quality
 
 A = 0.054
 d = np.deg2rad
@@ -151,86 +153,88 @@ def test_contact_frames_are_right_handed_with_inward_normal(angles):
 
 
 def test_friction_cones_bracket_the_circle():
-    for cone in grasp.CONES:
-        D = grasp.friction_cone(0.5, 8, cone)
+    for cone in grasp.POLYHEDRAL:
+        D = force.friction_cone(0.5, 8, cone)
         phi = np.linspace(0, 2 * np.pi, 721)
         on_circle = np.column_stack([0.5 * np.cos(phi), 0.5 * np.sin(phi), np.ones_like(phi)])
         inside = np.all(on_circle @ D.T <= 1e-12, axis=1)
         assert inside.all() if cone == "outer" else (~inside).any()
-    edges = grasp.cone_edges(0.5, 8)
-    assert np.all(edges @ grasp.friction_cone(0.5, 8, "inner").T <= 1e-12)  # edges are on the inner cone
+    edges = quality.cone_edges(0.5, 8)
+    assert np.all(edges @ force.friction_cone(0.5, 8, "inner").T <= 1e-12)  # edges are on the inner cone
 
 
-def check_solution(r, alpha, beta, mu, cone="inner"):
-    assert r.feasible
-    assert r.residual <= 1e-9
-    D = grasp.friction_cone(mu, r.facets, cone)
-    assert np.all(r.forces @ D.T <= 1e-9)  # Eq. (14)
-    assert np.all(r.forces[:, 2] >= -1e-12)  # pushing contacts
-    pts = grasp.contact_points(alpha, beta, A)
-    w = grasp.grasp_matrix(pts) @ r.forces_world.ravel()
-    np.testing.assert_allclose(w, r.wrench, atol=1e-9)  # Eq. (12)
+def test_moved_names_stay_importable_from_grasp():
+    assert grasp.min_grasp_force is force.min_grasp_force and grasp.quality is quality.quality
+    assert grasp.epsilon is quality.epsilon and grasp.friction_cone is force.friction_cone
 
 
-@pytest.mark.parametrize("mass,mu", [(0.1, 0.5), (0.6, 0.8), (0.3, 0.3)])
-def test_min_force_matches_the_symmetric_closed_form(mass, mu):
-    # four equatorial contacts: friction alone carries the weight, m g / (4 mu) each
-    r = grasp.min_grasp_force(*SQUARE, A, mass, mu)
-    check_solution(r, *SQUARE, mu)
-    assert r.max_normal_force == pytest.approx(mass * grasp.G_EARTH / (4 * mu), rel=1e-9)
+def minkowski_linf(a, b, mu, m):
+    """Reference L-infinity epsilon: the hull of the whole Minkowski sum (cost m^n; small cases only)."""
+    W = quality.primitive_wrenches(a, b, A, mu, m)
+    acc = W[0]
+    for Wi in W[1:]:
+        acc = (acc[:, None, :] + Wi[None, :, :]).reshape(-1, 6)
+        try:
+            acc = acc[ConvexHull(acc).vertices]
+        except QhullError:  # a sum of two polygons is 4-D: keep every point
+            pass
+    try:
+        return max(0.0, float((-ConvexHull(acc).equations[:, -1]).min()))
+    except QhullError:
+        return 0.0
 
 
-@settings(max_examples=30, deadline=None)
-@given(grasps(3, 6), st.floats(0.2, 1.0), st.floats(0.05, 1.0))
-def test_min_force_solutions_satisfy_equilibrium_and_cones(angles, mu, mass):
+@settings(max_examples=12, deadline=None)
+@given(grasps(3, 4), st.floats(0.3, 1.0), st.integers(3, 5))
+def test_linf_epsilon_equals_the_hull_of_the_minkowski_sum(angles, mu, m):
     a, b = map(np.array, angles)
-    r = grasp.min_grasp_force(a, b, A, mass, mu)
-    if r.feasible:
-        check_solution(r, a, b, mu)
-        outer = grasp.min_grasp_force(a, b, A, mass, mu, cone="outer")
-        assert outer.feasible and outer.max_normal_force <= r.max_normal_force * (1 + 1e-7)
-    else:
-        assert r.max_normal_force == np.inf and r.message
-
-
-def test_infeasible_grasp_says_so():
-    r = grasp.min_grasp_force(d(np.full(4, 20.0)), SQUARE[1], A, 0.3, 0.2)
-    assert not r.feasible and r.max_normal_force == np.inf and "infeasible" in r.message.lower()
-
-
-def test_min_force_scales_with_mass_and_zero_mass_needs_none():
-    f1 = grasp.min_grasp_force(*TETRA, A, 0.2, 0.5).max_normal_force
-    f2 = grasp.min_grasp_force(*TETRA, A, 0.4, 0.5).max_normal_force
-    assert f2 == pytest.approx(2 * f1, rel=1e-8)
-    assert grasp.min_grasp_force(*TETRA, A, 0.0, 0.5).max_normal_force == pytest.approx(0.0, abs=1e-12)
+    assert quality.epsilon(a, b, A, mu, m, "linf") == pytest.approx(minkowski_linf(a, b, mu, m), abs=1e-9)
 
 
 def test_epsilon_zero_without_force_closure():
     # all contacts on one side of the sphere cannot resist a push towards that side
     a, b = d(np.full(3, 30.0)), d(np.array([0.0, 120.0, 240.0]))
-    assert grasp.epsilon(a, b, A, 0.5, norm="l1") == 0.0
-    assert grasp.epsilon(a, b, A, 0.5, norm="linf") == 0.0
-    # two antipodal frictionless-ish contacts cannot resist torque about their axis
-    assert grasp.epsilon(d([90.0, 90.0]), d([0.0, 180.0]), A, 0.5) == 0.0
+    assert quality.epsilon(a, b, A, 0.5, norm="l1") == 0.0
+    assert quality.epsilon(a, b, A, 0.5, norm="linf") == 0.0
+    # two contacts cannot resist torque about their axis
+    assert quality.epsilon(d([90.0, 90.0]), d([0.0, 180.0]), A, 0.5) == 0.0
+    assert quality.epsilon(d([90.0, 90.0]), d([0.0, 180.0]), A, 0.5, norm="linf") == 0.0
 
 
 def test_epsilon_positive_for_force_closure_and_linf_dominates_l1():
-    e1 = grasp.epsilon(*TETRA, A, 0.5, norm="l1")
-    einf = grasp.epsilon(*TETRA, A, 0.5, norm="linf")
+    e1 = quality.epsilon(*TETRA, A, 0.5, norm="l1")
+    einf = quality.epsilon(*TETRA, A, 0.5, norm="linf")
     assert 0 < e1 <= einf
     # scaling the sphere does not change epsilon (torques are divided by A)
-    assert grasp.epsilon(*TETRA, 3 * A, 0.5) == pytest.approx(e1, rel=1e-9)
+    assert quality.epsilon(*TETRA, 3 * A, 0.5) == pytest.approx(e1, rel=1e-9)
+    assert quality.epsilon(*TETRA, 3 * A, 0.5, norm="linf") == pytest.approx(einf, rel=1e-9)
     # more friction, larger wrench space
-    assert grasp.epsilon(*TETRA, A, 0.8) > e1
+    assert quality.epsilon(*TETRA, A, 0.8) > e1
+
+
+def test_linf_cost_is_bounded_and_refused_past_the_budget():
+    assert quality.linf_candidates(8, 8) * 8 * 8 <= quality.LINF_BUDGET
+    with pytest.raises(ValueError, match="facets must be <= 8 for the L-infinity epsilon of 8 contacts"):
+        quality.epsilon(d(np.full(8, 100.0)), d(np.arange(8) * 45.0), A, 0.5, 12, "linf")
+    with pytest.raises(ValueError, match="epsilon_facets must be"):
+        quality.quality(*SQUARE, A, mu=0.5, epsilon_facets=10**9)
 
 
 def test_quality_metrics_of_the_square():
-    q = grasp.quality(*SQUARE, A, mu=0.5, mass=0.3)
+    q = quality.quality(*SQUARE, A, mu=0.5, mass=0.3)
     assert set(q) >= {"eta", "min_singular_value", "isotropy", "epsilon_l1", "epsilon_linf",
                       "min_normal_force_n", "feasible"}
-    s = grasp.singular_values(*SQUARE, A)
+    s = quality.singular_values(*SQUARE, A)
     assert q["isotropy"] == pytest.approx(s[-1] / s[0])
     assert 0 < q["isotropy"] <= 1
+    assert q["min_normal_force_n"] == pytest.approx(0.3 * grasp.G_EARTH / (4 * 0.5), rel=1e-7)  # exact cone
+
+
+def test_eta_neither_overflows_nor_underflows_over_the_radius_range():
+    for variant in grasp.VARIANTS:
+        lo, hi = (grasp.eta(*TETRA, r, variant) for r in grasp.RADIUS_RANGE)
+        assert lo == pytest.approx(8 * (8 / 3) ** 1.5 * 1e-9, rel=1e-9)
+        assert hi == pytest.approx(8 * (8 / 3) ** 1.5 * 1e3, rel=1e-9)
 
 
 @pytest.mark.parametrize("kwargs,match", [
@@ -246,11 +250,34 @@ def test_bad_angles(kwargs, match):
 
 
 def test_bad_load_and_radius():
-    with pytest.raises(ValueError, match="radius must be > 0"):
+    with pytest.raises(ValueError, match="radius must be in \\[0.001, 10\\] m, got -1"):
         grasp.eta(*SQUARE, -1.0)
-    with pytest.raises(ValueError, match="mass must be >= 0"):
+    with pytest.raises(ValueError, match="radius must be in \\[0.001, 10\\] m, got 10.0000001"):
+        grasp.eta(*SQUARE, 10.0000001)  # the value as given, not rounded
+    with pytest.raises(ValueError, match="mass must be in \\[0, 1000\\] kg"):
         grasp.min_grasp_force(*SQUARE, A, -0.1, 0.5)
-    with pytest.raises(ValueError, match="mu must be > 0"):
+    with pytest.raises(ValueError, match="mu must be in \\(0, 10\\]"):
         grasp.min_grasp_force(*SQUARE, A, 0.1, 0.0)
     with pytest.raises(ValueError, match="variant must be one of corrected, printed"):
         grasp.eta(*SQUARE, A, "other")
+
+
+@pytest.mark.parametrize("call,match", [
+    (lambda: grasp.eta(*SQUARE, [A, A]), "radius must be one number"),
+    (lambda: grasp.eta(np.ones((2, 4)), np.ones((3, 4)), A), "alpha and beta must have the same shape"),
+    (lambda: grasp.eta(np.ones(4), np.ones((3, 4)), A), "alpha and beta must have the same shape"),
+    (lambda: grasp.grasp_matrix(np.ones(4)), "points must have shape \\(..., n, 3\\), got \\(4,\\)"),
+    (lambda: grasp.grasp_matrix(np.ones((4, 2))), "points must have shape"),
+    (lambda: grasp.eta(SQUARE[0] + 0j, SQUARE[1], A), "alpha must be real numbers"),
+    (lambda: grasp.eta(np.array([True, False, True, True]), SQUARE[1], A), "alpha must be real numbers"),
+    (lambda: grasp.eta(SQUARE[0], ["a", "b", "c", "d"], A), "beta must be real numbers"),
+    (lambda: grasp.eta_optimum(4, A, "no"), "hemisphere must be True or False"),
+    (lambda: grasp.eta_of_G(np.ones((5, 12))), "G must have shape"),
+    (lambda: quality.quality(*SQUARE, A, mass=0.3), "mass needs mu"),
+    (lambda: quality.quality(*SQUARE, A, mu=1e308), "mu must be in"),
+    (lambda: quality.singular_values(*SQUARE, A, scaled="yes"), "scaled must be True or False"),
+    (lambda: quality.epsilon(*SQUARE, A, 0.5, norm="l2"), "norm must be one of l1, linf"),
+])
+def test_api_checks_name_the_parameter(call, match):
+    with pytest.raises(ValueError, match=match):
+        call()
