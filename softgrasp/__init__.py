@@ -19,7 +19,7 @@ Modules, one idea each:
 - :mod:`softgrasp.rig` the test rig, simulated: :mod:`softgrasp.rig.control`,
   :mod:`softgrasp.rig.pneumatics`, :mod:`softgrasp.rig.hand`, :mod:`softgrasp.rig.holding`,
   :mod:`softgrasp.rig.system`, :mod:`softgrasp.rig.protocol`, :mod:`softgrasp.rig.experiments`,
-  :mod:`softgrasp.rig.executor`
+  :mod:`softgrasp.rig.studies`, :mod:`softgrasp.rig.executor`, :mod:`softgrasp.rig.plot`
 - :mod:`softgrasp.explore` the grasp explorer; :mod:`softgrasp.explore_widgets` its controls
   (ipywidgets); :mod:`softgrasp.explore_static` its precomputed version for the book
 - :mod:`softgrasp.paper` the paper's published numbers (``data/paper``)

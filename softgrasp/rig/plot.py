@@ -1,0 +1,149 @@
+"""Drawings of the simulated rig for its chapters (the ax convention of :mod:`softgrasp.viz`).
+
+Every function takes the data first and the matplotlib axes as ``ax`` (``None``: a new
+figure) and returns the axes it drew on. SI in, labels in kPa, g, mm and degrees.
+Nothing here computes a reported number.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from softgrasp.viz.axes import axes
+
+_GROUP_COLOURS = {"control": "#cfe2f3", "air": "#fce5cd", "finger": "#d9ead3", "sensor": "#ead1dc"}
+
+
+def block_diagram(structure: dict, ax=None):
+    """The rig's components and connections (:meth:`softgrasp.rig.system.Rig.structure`) as a block diagram.
+
+    Control chain on the top row, the air path on the middle rows, fingers and sensors below;
+    solid arrows carry air, dashed ones signals and commands.
+    """
+    ax = axes(ax, figsize=(11, 5.5))
+    nodes = {n: (g, label) for n, g, label in structure["nodes"]}
+    fingers = sorted(n for n in nodes if n.startswith("finger"))
+    nf = len(fingers)
+    pos = {"supervisor": (0.0, 3.0), "plc": (3.0, 3.0), "relays": (6.0, 3.0),
+           "pump": (0.0, 1.9), "throttle": (0.0, 0.9), "reducer": (3.0, 0.9)}
+    for i in range(nf):
+        x = 5.0 + 2.6 * i
+        pos[f"valve{i + 1}"] = (x, 1.9 if i % 2 == 0 else 1.5)
+        pos[f"finger{i + 1}"] = (x, 0.3 if i % 2 == 0 else -0.1)
+        pos[f"sensor{i + 1}"] = (x, -1.2)
+    for a, b, kind in structure["edges"]:
+        (x0, y0), (x1, y1) = pos[a], pos[b]
+        style = "-" if kind == "air" else "--"
+        colour = "#b45f06" if kind == "air" else "#3d85c6"
+        rad = 0.25 if (a.startswith("sensor") and b == "supervisor") else 0.0
+        ax.annotate("", xy=(x1, y1), xytext=(x0, y0),
+                    arrowprops=dict(arrowstyle="->", linestyle=style, color=colour, lw=1.0, shrinkA=18, shrinkB=18,
+                                    connectionstyle=f"arc3,rad={rad}"), zorder=1)
+    for name, (x, y) in pos.items():
+        group, label = nodes[name]
+        ax.text(x, y, label.replace(": ", ":\n").replace(", ", ",\n", 1), ha="center", va="center", fontsize=7,
+                bbox=dict(boxstyle="round,pad=0.4", fc=_GROUP_COLOURS[group], ec="0.4"), zorder=2)
+    ax.set_xlim(-1.5, 5.0 + 2.6 * (nf - 1) + 1.5)
+    ax.set_ylim(-2.0, 3.6)
+    ax.axis("off")
+    ax.set_title("the simulated rig: control chain (Fig. 9, dashed) and ventilation system (Fig. 10, solid)")
+    return ax
+
+
+def pressure_traces(traces, ax=None, fingers=None):
+    """Chamber pressures (true: lines; sensor readings: dots) against time, with the valve switches marked."""
+    ax = axes(ax, figsize=(8, 4))
+    idx = range(traces.chambers.shape[1]) if fingers is None else fingers
+    for i in idx:
+        ax.plot(traces.t, traces.readings[:, i] / 1e3, ".", ms=1.5, color=f"C{i}", alpha=0.4)
+        ax.plot(traces.t, traces.chambers[:, i] / 1e3, "-", color=f"C{i}", lw=1.2, label=f"finger {i + 1}")
+    ax.plot(traces.t, traces.upstream[:, 2] / 1e3, "k:", lw=1.0, label="manifold")
+    for t, i, state in traces.switches:
+        if i == 0:
+            ax.axvline(t, color="0.6", lw=0.6)
+            ax.text(t, ax.get_ylim()[1] if ax.get_ylim()[1] > 1 else 1.0, f" {state}", rotation=90, va="top",
+                    fontsize=7, color="0.3")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("gauge pressure (kPa)")
+    ax.legend(fontsize=7, loc="center right")
+    return ax
+
+
+def fig15b(table: dict, ax=None, paper_reduction=None):
+    """Mean recorded minimum pressure (error bars: one standard deviation) against mass, optimal and random."""
+    ax = axes(ax, figsize=(6, 4))
+    rows = table["rows"]
+    m = np.array([r["mass_g"] for r in rows])
+    for key, label, off, colour in (("optimal", "optimal position", -4, "C0"), ("random", "random position", 4, "C3")):
+        mean = np.array([np.nan if r[f"{key}_mean_kpa"] is None else r[f"{key}_mean_kpa"] for r in rows])
+        sd = np.array([np.nan if r[f"{key}_sd_kpa"] is None else r[f"{key}_sd_kpa"] for r in rows])
+        ax.errorbar(m + off, mean, yerr=sd, fmt="o-", color=colour, capsize=3, label=label)
+    red = table.get("mean_reduction_pct")
+    txt = "simulated mean reduction: " + ("none" if red is None else f"{red:.2f} %")
+    if paper_reduction is not None:
+        txt += f" (paper, measured: {paper_reduction:g} %)"
+    ax.set_title(txt, fontsize=9)
+    ax.set_xlabel("mass (g)")
+    ax.set_ylabel("minimum ventilation pressure (kPa), simulated")
+    ax.legend(fontsize=8)
+    return ax
+
+
+def shapes(result: dict, ax=None):
+    """Fig. 16c: mean recorded minimum pressure against mass for each shape (missing points: not held)."""
+    ax = axes(ax, figsize=(6, 4))
+    for k, (shape, rows) in enumerate(result.items()):
+        m = [r["mass_g"] for r in rows]
+        v = [np.nan if r["mean_kpa"] is None else r["mean_kpa"] for r in rows]
+        sd = [np.nan if r["sd_kpa"] is None else r["sd_kpa"] for r in rows]
+        ax.errorbar(m, v, yerr=sd, fmt="os^"[k % 3] + "-", capsize=3, label=shape)
+    ax.set_xlabel("mass (g)")
+    ax.set_ylabel("minimum ventilation pressure (kPa), simulated")
+    ax.legend(fontsize=8)
+    return ax
+
+
+def sensitivity_bars(rows: list, ax=None, paper=None):
+    """Mean reduction (%) per variant of the sensitivity study, the paper's value as a line."""
+    ax = axes(ax, figsize=(7, 0.35 * len(rows) + 1.2))
+    names = [r["variant"] for r in rows]
+    vals = [np.nan if r["mean_reduction_pct"] is None else r["mean_reduction_pct"] for r in rows]
+    y = np.arange(len(rows))[::-1]
+    ax.barh(y, vals, color=["C7" if n == "baseline" else "C0" for n in names])
+    ax.set_yticks(y, names, fontsize=8)
+    if paper is not None:
+        ax.axvline(paper, color="C3", ls="--", label=f"paper, measured: {paper:g} %")
+        ax.legend(fontsize=8)
+    ax.axvline(0.0, color="k", lw=0.6)
+    ax.set_xlabel("mean reduction at the optimal position (%), simulated")
+    return ax
+
+
+def height_scan(scan: dict, ax=None):
+    """Holding pressure (left axis) and eta (right axis) of the centred hand against the object's height."""
+    ax = axes(ax, figsize=(6, 4))
+    h = np.array(scan["height"]) * 1e3
+    p = np.array([np.nan if v is None else v / 1e3 for v in scan["pressure"]])
+    ax.plot(h, p, "C0-", label="holding pressure")
+    ax.set_xlabel("object raised in the hand from the Table 2 pose (mm)")
+    ax.set_ylabel("holding pressure (kPa)", color="C0")
+    ax2 = ax.twinx()
+    ax2.plot(h, np.array(scan["eta"]) * 1e3, "C1--", label="eta")
+    ax2.set_ylabel("eta (x 1e-3 m^3)", color="C1")
+    return ax
+
+
+def bending(measured: dict, models: dict, ax=None):
+    """Simulated bench readings (points) beside model bending curves ``{label: (pressures Pa, angles rad)}``."""
+    ax = axes(ax, figsize=(6, 4))
+    for label, (p, th) in models.items():
+        ax.plot(np.asarray(p) / 1e3, np.degrees(th), "-", label=label)
+    ax.plot(np.asarray(measured["pressure"]) / 1e3, np.degrees(measured["angle"]), "ko", ms=4,
+            label="simulated bench (sensor, angle ruler)")
+    ax.set_xlabel("ventilation pressure (kPa)")
+    ax.set_ylabel("bending angle (deg)")
+    ax.legend(fontsize=8)
+    return ax
+
+
+__all__ = ["block_diagram", "pressure_traces", "fig15b", "shapes", "sensitivity_bars", "height_scan", "bending"]
