@@ -56,13 +56,15 @@ def test_styles_are_attributes_and_every_verdict_has_a_colour():
 def test_the_claims_table_shows_value_unit_verdict_and_assumption():
     claims = [verdict.compare("t2-alpha", 91.71234, 91.65, rel_tol=1e-3, unit="deg", reason="GA"),
               verdict.judge("x", ours="larger", agrees=True, basis="construction", assumption="inextensible",
-                            note="a <note>")]
+                            note="a <note>"),
+              verdict.judge("m", ours=1.5, agrees=None, basis="measurement", unit="N")]
     page = tables.claims_table(claims).data
     assert [h in page for h in tables.CLAIM_COLUMNS] == [True] * 5
     assert "<td>91.71 deg</td>" in page  # four significant figures by default
     assert ">reproduced</td>" in page and ">consistent</td>" in page
     assert "a &lt;note&gt; (assumption: inextensible)" in page
-    assert page.count("<tr>") == 3
+    assert "<td>simulated: 1.5 N</td>" in page and ">not testable here</td>" in page
+    assert page.count("<tr>") == 4
 
 
 # ----------------------------------------------------------------------------- drawings

@@ -103,16 +103,20 @@ CLAIM_COLUMNS = ("claim", "our value", "verdict", "tolerance", "note")
 def claims_table(claims: list[dict], digits: int = 4):
     """The claims a chapter checked (entries of :func:`softgrasp.verdict.judge`), one row each.
 
-    The verdict is coloured as on the scorecard; the assumption a verdict rests on,
-    when there is one, is added to the note.
+    The verdict is coloured as on the scorecard; a simulated value (basis
+    ``measurement``) says so; the assumption a verdict rests on, when there is one,
+    is added to the note.
     """
     rows = []
     for c in claims:
         note = c.get("note", "") or ""
         if c.get("assumption"):
             note = (note + " " if note else "") + f"(assumption: {c['assumption']})"
-        rows.append([c["id"], Cell(format_value(c.get("our_value"), c.get("unit", ""), digits)),
-                     verdict_cell(c.get("verdict", "pending")), c.get("tolerance", ""), note])
+        ours = format_value(c.get("our_value"), c.get("unit", ""), digits)
+        if c.get("simulated") and ours != EMPTY:
+            ours = f"simulated: {ours}"
+        rows.append([c["id"], Cell(ours), verdict_cell(c.get("verdict", "pending")),
+                     c.get("tolerance", ""), note])
     return table(CLAIM_COLUMNS, rows, digits=digits)
 
 
