@@ -4,7 +4,7 @@ The stability coefficient ``eta`` (Eq. 15) depends only on where the contacts ar
 ``eta^2 = n^3 det J``, with ``J`` the second moment of the contact points about their
 centroid (:func:`softgrasp.grasp.eta`). It cannot see gravity, the contact normals
 or friction, which decide the force that holds the object
-(:func:`softgrasp.grasp.min_grasp_force`). This module makes grasps that show the
+(:func:`softgrasp.force.min_grasp_force`, exact Coulomb cone by default). This module makes grasps that show the
 difference: random grasps (:func:`random_grasps`), rings of contacts (:func:`ring`), rigid motions of one grasp that
 keep eta exactly (:func:`rotated`, :func:`mirrored`, :func:`tilt_family`), the
 minimum force over a batch with progress (:func:`min_forces`), the rank
@@ -24,7 +24,7 @@ import numpy as np
 from scipy.stats import spearmanr
 from tqdm.auto import tqdm
 
-from softgrasp import grasp, validate
+from softgrasp import force, grasp, validate
 
 
 def random_grasps(count: int, fingers: int = 4, alpha_range=(0.0, np.pi), beta_range=(0.0, 2 * np.pi),
@@ -101,17 +101,18 @@ def tilt_family(alpha, beta, tilts):
     return np.array([a for a, _ in out]), np.array([b for _, b in out])
 
 
-def min_forces(alpha, beta, radius, mass, mu, progress: bool = False, **solver):
+def min_forces(alpha, beta, radius, mass, mu, progress: bool = False, chunk: int = 100, **solver):
     """The minimum grasp force (N) of every grasp of a batch ``(m, n)``: ``inf`` where it cannot hold.
 
-    One :func:`softgrasp.grasp.min_grasp_force` per grasp (``solver`` keywords
-    pass through), with a progress bar when ``progress``.
+    :func:`softgrasp.force.min_normal_force` in chunks of ``chunk`` grasps (``solver``
+    keywords pass through, e.g. ``cone``), with a progress bar when ``progress``.
     """
     alpha, beta = grasp.check_angles(alpha, beta)
     a2, b2 = alpha.reshape(-1, alpha.shape[-1]), beta.reshape(-1, beta.shape[-1])
-    rows = tqdm(range(len(a2)), desc="minimum grasp force", disable=not progress, leave=False)
-    out = np.array([grasp.min_grasp_force(a2[i], b2[i], radius, mass, mu, **solver).max_normal_force
-                    for i in rows])
+    chunk = validate.integer("chunk", chunk, 1)
+    starts = tqdm(range(0, len(a2), chunk), desc="minimum grasp force", disable=not progress, leave=False)
+    out = np.concatenate([np.atleast_1d(force.min_normal_force(a2[i:i + chunk], b2[i:i + chunk], radius, mass, mu,
+                                                               **solver)) for i in starts])
     return out.reshape(alpha.shape[:-1])
 
 
@@ -145,7 +146,7 @@ def force_grid(grasps: dict, radius, masses, mus, **solver) -> dict:
     """Minimum grasp force (N) of each named grasp ``{name: (alpha, beta)}`` on a ``(len(mus), len(masses))`` grid."""
     masses = np.atleast_1d(validate.nonnegative("masses", masses))
     mus = np.atleast_1d(validate.positive("mus", mus))
-    return {name: np.array([[grasp.min_grasp_force(a, b, radius, m, mu, **solver).max_normal_force
+    return {name: np.array([[force.min_grasp_force(a, b, radius, m, mu, **solver).max_normal_force
                              for m in masses] for mu in mus])
             for name, (a, b) in grasps.items()}
 
@@ -172,7 +173,7 @@ class ForceReduction:
 def force_reduction(alpha, beta, random_alpha, random_beta, radius, mass, mu, progress: bool = False,
                     **solver) -> ForceReduction:
     """:class:`ForceReduction` of the grasp ``(alpha, beta)`` against a batch of random grasps."""
-    f = float(grasp.min_grasp_force(alpha, beta, radius, mass, mu, **solver).max_normal_force)
+    f = float(force.min_grasp_force(alpha, beta, radius, mass, mu, **solver).max_normal_force)
     fr = min_forces(random_alpha, random_beta, radius, mass, mu, progress=progress, **solver)
     ok = np.isfinite(fr)
     if not ok.any():

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from softgrasp import eta_force, grasp
+from softgrasp import eta_force, force, grasp
 
 A, G = 0.054, grasp.G_EARTH
 
@@ -29,8 +29,8 @@ def test_a_cup_holds_with_the_closed_form_force_and_its_mirror_cannot_hold(mu):
     cup = eta_force.ring(a0)
     # each contact: normal force times (vertical part of the normal + mu times the vertical part of the tangent)
     expected = m * G / (4 * (-np.cos(a0) + mu * np.sin(a0)))
-    assert grasp.min_grasp_force(*cup, A, m, mu).max_normal_force == pytest.approx(expected, rel=1e-6)
-    assert not grasp.min_grasp_force(*eta_force.mirrored(*cup), A, m, mu).feasible  # needs mu > cot 30 deg
+    assert force.min_grasp_force(*cup, A, m, mu).max_normal_force == pytest.approx(expected, rel=1e-6)
+    assert not force.min_grasp_force(*eta_force.mirrored(*cup), A, m, mu).feasible  # needs mu > cot 30 deg
 
 
 def test_the_minimum_force_is_proportional_to_the_mass():
