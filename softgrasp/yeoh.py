@@ -80,7 +80,6 @@ class Yeoh(Material):
         """Initial shear modulus mu = 2 C10 (Pa)."""
         return 2.0 * self.C10
 
-    # W and its invariant derivatives
     def strain_energy(self, I1, I2=None):
         """W(I1, I2) of the isochoric (or incompressible) part (Pa), Eq. (3) in the chosen variant."""
         I1 = np.asarray(I1)
@@ -93,9 +92,15 @@ class Yeoh(Material):
         """W (Pa) at principal stretches ``l1, l2, l3`` (Eq. (2)); includes the bulk term when compressible."""
         l1, l2, l3 = np.broadcast_arrays(*(validate.positive("stretch", v) for v in (l1, l2, l3)))
         J = l1 * l2 * l3
+        if self.bulk_modulus is None and np.any(np.abs(J - 1.0) > 1e-9):
+            raise ValueError(f"stretches must satisfy l1 l2 l3 = 1 for an incompressible material, "
+                             f"got J = {validate.fmt(J)}")
+        return self._principal_energy(l1, l2, l3)
+
+    def _principal_energy(self, l1, l2, l3):
+        """:meth:`principal_energy` without the checks (stretches broadcast and positive)."""
+        J = l1 * l2 * l3
         if self.bulk_modulus is None:
-            if np.any(np.abs(J - 1.0) > 1e-9):
-                raise ValueError(f"stretches must satisfy l1 l2 l3 = 1 for an incompressible material, got J = {J}")
             J = np.ones_like(J)
         b = [(v * J ** (-1.0 / 3.0)) ** 2 for v in (l1, l2, l3)]
         I1 = b[0] + b[1] + b[2]
@@ -176,13 +181,10 @@ class Yeoh(Material):
         t0 = {"uniaxial": lam**-0.5, "planar": 1.0 / lam, "equibiaxial": lam**-2}[mode]
         x = np.log(t0)
 
-        def res(x):
+        def res(x):  # the lateral Cauchy stress
             t = np.exp(x)
-            if mode == "uniaxial":
-                return self._cauchy(lam, t, t)[1]
-            if mode == "planar":
-                return self._cauchy(lam, np.ones_like(lam), t)[2]
-            return self._cauchy(lam, lam, t)[2]
+            l2, l3 = {"uniaxial": (t, t), "planar": (np.ones_like(lam), t), "equibiaxial": (lam, t)}[mode]
+            return self._cauchy(lam, l2, l3)[1 if mode == "uniaxial" else 2]
 
         scale = self.bulk_modulus + self.C10
         for _ in range(50):
@@ -215,7 +217,7 @@ class Yeoh(Material):
             _, _, _, x, y, _, _ = self._path(eps, mode)
             return self.strain_energy(x + 3.0, y + 3.0) if self.variant == "printed" else self._W_of_x(x)
         l1, l2, l3 = self._stretches(1.0 + np.asarray(eps, dtype=float), mode)
-        return self.principal_energy(l1, l2, l3)
+        return self._principal_energy(*np.broadcast_arrays(l1, l2, l3))
 
     def _W_of_x(self, x):
         return sum(c * x ** (i + 1) for i, c in enumerate(self.coefficients))  # Eq. (3), Yeoh's form
