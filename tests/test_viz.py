@@ -181,3 +181,17 @@ def test_stress_stretch_one_curve_per_mode_in_the_unit():
     np.testing.assert_allclose(ax.lines[0].get_ydata(), m.nominal_stress(lam, "uniaxial") * 1e-6)
     assert ax.get_ylabel() == "nominal stress (MPa)"
     assert ax.lines[0].get_ydata()[0] == pytest.approx(0.0, abs=1e-12)  # unstressed at lambda = 1
+
+
+@pytest.mark.parametrize("module", [viz.grasp, viz.finger])
+def test_every_drawing_function_follows_the_ax_convention(module):
+    """``ax`` is a keyword defaulting to ``None`` after the data (the convention of softgrasp.viz)."""
+    import inspect
+
+    not_drawings = {"fingers_to_contacts", "valid_pressures"}  # computations for the drawings
+    drawings = [name for name in module.__all__ if callable(getattr(module, name)) and name not in not_drawings]
+    assert drawings
+    for name in drawings:
+        params = inspect.signature(getattr(module, name)).parameters
+        assert "ax" in params and params["ax"].default is None, name
+        assert list(params).index("ax") > 0, name  # the data come first
