@@ -50,6 +50,41 @@ def test_quality_json(capsys):
     assert doc["eta"] == pytest.approx(grasp.eta(a, b, 0.054))
 
 
+@pytest.mark.parametrize("cone", ["exact", "inner", "outer"])
+def test_quality_cone_flag(capsys, cone):
+    code, out, _ = run(capsys, "quality", *TABLE2, "--mass-g", "300", "--cone", cone, "--facets", "64", "--json")
+    doc = json.loads(out)
+    assert code == 0 and doc["cone"] == cone and doc["facets"] == 64
+    exact = grasp.min_grasp_force(np.deg2rad([91.65] * 4), np.deg2rad([47.34, 136.82, 227.09, 318.71]), 0.054,
+                                  0.3, 0.5).max_normal_force
+    assert doc["min_normal_force_n"] == pytest.approx(exact, rel=0.01)  # 64 facets: within 1 %
+
+
+def test_an_infeasible_force_is_null_beside_feasible_false(capsys):
+    code, out, _ = run(capsys, "quality", "--alpha", "20", "20", "20", "--beta", "0", "120", "240",
+                       "--mass-g", "300", "--mu", "0.2", "--json")
+    doc = json.loads(out)
+    assert code == 0 and doc["feasible"] is False and doc["min_normal_force_n"] is None
+    code, out, _ = run(capsys, "quality", "--alpha", "20", "20", "20", "--beta", "0", "120", "240",
+                       "--mass-g", "300", "--mu", "0.2")
+    assert "infeasible" in out
+
+
+def test_a_solver_failure_exits_1_with_the_solvers_words(capsys, monkeypatch):
+    from softgrasp import force
+    monkeypatch.setattr(force, "_solve_socp", lambda *a, **k: ("NumericalError", np.zeros(13)))
+    code, out, err = run(capsys, "quality", *TABLE2, "--mass-g", "300")
+    assert code == 1 and out == "" and len(err.strip().splitlines()) == 1
+    assert "NumericalError" in err and "infeasible" not in err
+
+
+def test_optimize_require_hold(capsys):
+    code, out, _ = run(capsys, "optimize", "--require-hold", "--mass-g", "300", "--mu", "0.5",
+                       "--population", "20", "--generations", "3", "--json")
+    doc = json.loads(out)
+    assert code == 0 and doc["require_hold"] is True and doc["feasible"] is True
+
+
 def test_quality_printed_variant_and_text_output(capsys):
     code, out, _ = run(capsys, "quality", "--alpha", "30", "100", "150", "--beta", "10", "100", "250",
                        "--variant", "printed")
@@ -57,23 +92,38 @@ def test_quality_printed_variant_and_text_output(capsys):
 
 
 @pytest.mark.parametrize("argv,flag", [
-    (["optimize", "--radius-mm", "0"], "--radius-mm must be > 0"),
-    (["optimize", "--radius-mm", "-5"], "--radius-mm must be > 0"),
+    (["optimize", "--radius-mm", "0"], "--radius-mm must be in [1, 10000] mm, got 0"),
+    (["optimize", "--radius-mm", "-5"], "--radius-mm must be in [1, 10000] mm"),
+    (["optimize", "--radius-mm", "1e120"], "--radius-mm must be in [1, 10000] mm, got 1e+120"),
+    (["optimize", "--radius-mm", "1e-120"], "--radius-mm must be in [1, 10000] mm, got 1e-120"),
+    (["optimize", "--radius-mm", "10000.0000001"], "got 10000.0000001"),
+    (["optimize", "--population", "1"], "--population must be an integer in [2, "),
+    (["optimize", "--population", "2"], "--population must be > 2 (the elite"),
+    (["optimize", "--generations", "-1"], "--generations must be an integer in [0, "),
+    (["optimize", "--require-hold"], "--mass-g must be given (>= 0) with --require-hold"),
+    (["optimize", "--cone", "round"], "--cone"),
     (["optimize", "--alpha-range", "0", "200"], "--alpha-range must be LO HI with 0 <= LO < HI <= 180"),
     (["optimize", "--alpha-range", "-1", "90"], "--alpha-range must be LO HI"),
     (["optimize", "--beta-range", "0", "400"], "--beta-range must be LO HI with 0 <= LO < HI <= 360"),
     (["optimize", "--fingers", "1"], "--fingers must be an integer in [2, 8]"),
-    (["optimize", "--mu", "0"], "--mu must be > 0"),
-    (["optimize", "--mu", "-0.3"], "--mu must be > 0"),
-    (["optimize", "--mass-g", "-10"], "--mass-g must be >= 0"),
+    (["optimize", "--mu", "0"], "--mu must be in (0, 10], got 0"),
+    (["optimize", "--mu", "-0.3"], "--mu must be in (0, 10], got -0.3"),
+    (["optimize", "--mu", "1e308"], "--mu must be in (0, 10], got 1e+308"),
+    (["optimize", "--mass-g", "-10"], "--mass-g must be in [0, 1e+06] g, got -10"),
+    (["optimize", "--mass-g", "1e20"], "--mass-g must be in [0, 1e+06] g, got 1e+20"),
     (["optimize", "--objective", "force"], "--mass-g must be given"),
     (["optimize", "--seed", "-1"], "--seed must be an integer >= 0"),
     (["quality", "--alpha", "90", "90", "--beta", "0"], "--alpha and --beta must have the same number"),
     (["quality", "--alpha", "190", "90", "--beta", "0", "1"], "--alpha must be in [0, 180] deg"),
     (["quality", "--alpha", "90", "--beta", "0"], "number of contacts (--alpha values) must be an integer in [2, 8]"),
-    (["quality", "--radius-mm", "-1", *TABLE2], "--radius-mm must be > 0"),
-    (["quality", *TABLE2, "--mu", "0"], "--mu must be > 0"),
-    (["quality", *TABLE2, "--mass-g", "-1"], "--mass-g must be >= 0"),
+    (["quality", "--radius-mm", "-1", *TABLE2], "--radius-mm must be in [1, 10000] mm"),
+    (["quality", "--radius-mm", "1e106", *TABLE2], "--radius-mm must be in [1, 10000] mm, got 1e+106"),
+    (["quality", *TABLE2, "--mu", "0"], "--mu must be in (0, 10]"),
+    (["quality", *TABLE2, "--mass-g", "-1"], "--mass-g must be in [0, 1e+06] g"),
+    (["quality", *TABLE2, "--facets", "1000000000"], "--facets must be an integer in [3, 1024]"),
+    (["quality", *TABLE2, "--epsilon-facets", "128"], "--epsilon-facets must be an integer in [3, 64]"),
+    (["quality", "--alpha", *["100"] * 8, "--beta", *map(str, range(0, 360, 45)), "--epsilon-facets", "12"],
+     "--epsilon-facets must be <= 8 for the L-infinity epsilon of 8 contacts"),
     (["quality", *TABLE2, "--variant", "other"], "--variant"),
     (["optimize", "--radius-mm", "abc"], "--radius-mm"),
 ])

@@ -5,7 +5,7 @@ from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 import numpy as np
 import pytest
 
-from softgrasp import ga, grasp
+from softgrasp import force, ga, grasp
 
 A = 0.054
 HEMI = (0.0, np.pi / 2)
@@ -84,10 +84,21 @@ def test_force_objective_lowers_the_grasp_force():
     bounds = (np.deg2rad(60.0), np.deg2rad(120.0))
     r = ga.optimize(A, 4, bounds, objective="force", config="best", seed=0, mass=0.3, mu=0.5,
                     population=20, generations=5)
-    square = grasp.min_grasp_force(np.full(4, np.pi / 2), np.arange(4) * np.pi / 2, A, 0.3, 0.5)
+    square = force.min_grasp_force(np.full(4, np.pi / 2), np.arange(4) * np.pi / 2, A, 0.3, 0.5)
     assert r.fitness < square.max_normal_force  # contacts below the equator push up
-    check = grasp.min_grasp_force(r.alpha, r.beta, A, 0.3, 0.5)
+    check = force.min_grasp_force(r.alpha, r.beta, A, 0.3, 0.5)
     assert check.feasible and check.max_normal_force == pytest.approx(r.fitness)
+
+
+def test_require_hold_keeps_only_grasps_that_hold():
+    # high on the sphere with little friction nothing holds: every grasp scores 0
+    r = ga.optimize(A, 4, (0.0, np.deg2rad(30.0)), config="paper", seed=0, generations=3, population=10,
+                    require_hold=True, mass=0.3, mu=0.2)
+    assert r.require_hold and r.fitness == 0.0
+    # over the hemisphere the equatorial square holds (friction carries the weight): same optimum as without
+    held = ga.optimize(A, 4, HEMI, config="best", seed=0, require_hold=True, mass=0.3, mu=0.5)
+    assert 1 - held.fitness / grasp.eta_optimum(4, A, hemisphere=True) <= 1e-6
+    assert force.min_grasp_force(held.alpha, held.beta, A, 0.3, 0.5).feasible
 
 
 @pytest.mark.parametrize("kwargs,match", [
@@ -96,8 +107,25 @@ def test_force_objective_lowers_the_grasp_force():
     (dict(alpha_range=(0.0, 4.0)), "alpha_range must be LO HI"),
     (dict(beta_range=(1.0, 0.5)), "beta_range must be LO HI"),
     (dict(objective="force"), "mass and mu must be given"),
-    (dict(objective="force", mass=-1.0, mu=0.5), "mass must be >= 0"),
-    (dict(objective="force", mass=1.0, mu=0.0), "mu must be > 0"),
+    (dict(objective="force", mass=-1.0, mu=0.5), "mass must be in \\[0, 1000\\] kg"),
+    (dict(objective="force", mass=1.0, mu=0.0), "mu must be in \\(0, 10\\]"),
+    (dict(require_hold=True), "mass and mu must be given for require_hold"),
+    (dict(require_hold="yes", mass=0.3, mu=0.5), "require_hold must be True or False"),
+    (dict(elite=1000), "elite must be an integer in \\[0, 59\\]"),
+    (dict(elite=-1), "elite must be an integer"),
+    (dict(polish=-1), "polish must be an integer"),
+    (dict(cxpb=2), "cxpb must be in \\[0, 1\\]"),
+    (dict(indpb=-1), "indpb must be in \\[0, 1\\]"),
+    (dict(crossover="x"), "crossover must be one of one_point, blend"),
+    (dict(mutation="x"), "mutation must be one of reset, gaussian"),
+    (dict(sigma=float("inf")), "sigma must be finite"),
+    (dict(tournsize=0), "tournsize must be an integer in \\[1, 60\\]"),
+    (dict(population=10**9), "population must be an integer in"),
+    (dict(speed=3), "overrides must be GAConfig fields"),
+    (dict(alpha_range=(1,)), "alpha_range must be LO HI \\(two numbers"),
+    (dict(config=None), "config must be one of best, paper or a GAConfig, got None"),
+    (dict(chunks=0), "chunks must be an integer"),
+    (dict(cone="round", objective="force", mass=0.3, mu=0.5), "cone must be one of exact, inner, outer"),
     (dict(config="fast"), "config must be one of best, paper"),
     (dict(seed=-1), "seed must be an integer >= 0"),
     (dict(objective="speed"), "objective must be one of eta, force"),
