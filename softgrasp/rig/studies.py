@@ -8,6 +8,8 @@
 - :func:`pressure_optimum`: over the centred hand's height on the sphere, where eta (Eq. 15)
   is largest and where the holding pressure is smallest (does maximising eta minimise
   pressure on the rig?);
+- :func:`ring_scan`: four contacts at one polar angle, over the angle: where eta is largest,
+  where the minimum grasp force of Section 2 is smallest, and where the rig's pressure is;
 - :func:`bending_on_rig`: Fig. 12c/13 on the bench: a free finger ventilated to each set
   pressure through the simulated pneumatics, its chamber pressure read by the sensor and its
   bending angle by an angle ruler (Fig. 12b) with noise and resolution.
@@ -102,6 +104,39 @@ def pressure_optimum(finger, mass: float, mu: float = 0.5, heights=None) -> dict
             "table2": {k: v[0] for k, v in table2.items()}}
 
 
+def ring_scan(finger, mass: float, mu: float = 0.5, alphas=None) -> dict:
+    """Four tangent-tip contacts at one polar angle ``alpha`` (rad) and Table 2's azimuths, over ``alphas``.
+
+    For each ``alpha`` (a hand built for it: the tips tangent to the sphere there) the
+    columns are eta (Eq. 15, m^3), the minimum grasp force of Section 2's force model
+    (:func:`softgrasp.force.min_grasp_force`, N; the largest normal force, exact cones) and
+    the rig's holding pressure (Pa; ``None``: not held), which adds the pressure each finger
+    needs to bend to the contact. ``eta``, ``force`` and ``pressure`` optima are named.
+    """
+    from softgrasp import force, grasp
+    from softgrasp.rig.holding import holding_pressure
+    from softgrasp.rig.protocol import tangent_contacts
+
+    setup = exp.sphere_setup(finger, Protocol(mu=mu))
+    a_t2, b_t2 = exp.table2_angles()
+    m0, R = setup.hand.mount_angle, setup.obj.radius
+    hi = 0.5 * math.pi - m0 + min(setup.hand.max_bend, float(finger.length) / R) - 1e-6
+    al = np.linspace(0.5 * math.pi, hi, 36) if alphas is None else np.asarray(alphas, dtype=float)
+    centre = np.array([setup.optimal.x, setup.optimal.y, setup.optimal.z])
+    out = {"alpha": al.tolist(), "eta": [], "force": [], "pressure": []}
+    for a in al:
+        av = np.full(4, a)
+        out["eta"].append(float(grasp.eta(av, b_t2, R)))
+        out["force"].append(float(force.min_grasp_force(av, b_t2, R, mass, mu).max_normal_force))
+        h = holding_pressure(tangent_contacts(setup, av, np.zeros(4)), centre, mass, mu, setup.p_max)
+        out["pressure"].append(h.pressure if h.held else None)
+    p = np.array([np.inf if v is None else v for v in out["pressure"]])
+    out["optimal_alpha"] = {"eta": float(al[int(np.argmax(out["eta"]))]),
+                            "force": float(al[int(np.argmin(out["force"]))]),
+                            "pressure": float(al[int(np.argmin(p))]) if np.isfinite(p).any() else None}
+    return out
+
+
 def bending_on_rig(finger, pressures, seed: int = 0, ruler_resolution: float = math.radians(1.0),
                    ruler_noise: float = math.radians(0.5), rig: Rig | None = None) -> dict:
     """Bending angles of a free ``finger`` measured on the simulated bench at set ``pressures`` (Pa, gauge).
@@ -126,4 +161,4 @@ def bending_on_rig(finger, pressures, seed: int = 0, ruler_resolution: float = m
     return {"pressure": rec, "true_pressure": true, "angle": ang}
 
 
-__all__ = ["variants", "sensitivity", "pressure_optimum", "bending_on_rig"]
+__all__ = ["variants", "sensitivity", "pressure_optimum", "ring_scan", "bending_on_rig"]
