@@ -132,24 +132,29 @@ def _epsilon_linf(W) -> float:
         return 0.0  # the wrench space is not 6-D: no ball fits
     edges = np.roll(W, -1, axis=1) - W  # (n, m, 6): edge j runs from vertex j to j + 1
     beyond = np.roll(W, -2, axis=1) - W  # vertex j + 2 seen from vertex j
-    flat = W.reshape(n * m, 6)
     best = np.inf
     for poly, edge in _face_choices(n):
+        other = [i for i in range(n) if i not in poly and i not in edge]
+        rest = W[other].reshape(-1, 6)
         for U, J, bound in _normals(tangents, edges, poly, edge):
             good = np.einsum("nx,nx->n", U, U) > (1e-10 * bound) ** 2  # five independent directions
             U, J = U[good], J[good]
             side = np.stack([np.einsum("nx,nx->n", U, beyond[i][J[:, e]]) for e, i in enumerate(edge)], 1)
             tol = 1e-12 * bound
             outward = np.all(side <= tol, 1), np.all(side >= -tol, 1)  # every edge is the top face of u / of -u
-            U = np.concatenate([U[outward[0]], -U[outward[1]]])
+            U, J = np.concatenate([U[outward[0]], -U[outward[1]]]), np.concatenate([J[outward[0]], J[outward[1]]])
             if len(U) == 0:
                 continue
-            norm = np.linalg.norm(U, axis=1)
-            P = (flat @ U.T).reshape(n, m, -1)
-            hi = P[:, 0].copy()
-            for j in range(1, m):  # the support function of each polygon, in place
-                np.maximum(hi, P[:, j], out=hi)
-            best = min(best, float(np.min(hi.sum(0) / norm)))
+            # h(u): the chosen edges and polygons are top faces (u . w is the same along them) ...
+            h = sum(np.einsum("nx,nx->n", U, W[i][J[:, e]]) for e, i in enumerate(edge))
+            h = h + sum(U @ W[i, 0] for i in poly)
+            if other:  # ... the other contacts need the largest u . w over their vertices
+                P = (rest @ U.T).reshape(len(other), m, -1)
+                hi = P[:, 0].copy()
+                for j in range(1, m):
+                    np.maximum(hi, P[:, j], out=hi)
+                h = h + hi.sum(0)
+            best = min(best, float(np.min(h / np.linalg.norm(U, axis=1))))
     return max(0.0, best) if np.isfinite(best) else 0.0
 
 
