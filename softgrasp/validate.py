@@ -45,11 +45,11 @@ def positive(name: str, value) -> np.ndarray:
 
 
 def nonnegative(name: str, value) -> np.ndarray:
-    """``value >= 0`` (elementwise)."""
+    """``value >= 0`` (elementwise); a ``-0.0`` comes back as ``0.0`` (so it is not echoed as -0)."""
     arr = finite(name, value)
     if np.any(arr < 0):
         raise ValueError(f"{name} must be >= 0, got {fmt(value)}")
-    return arr
+    return arr + 0.0
 
 
 def in_range(name: str, value, lo: float, hi: float, unit: str = "") -> np.ndarray:
