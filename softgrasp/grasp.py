@@ -86,7 +86,7 @@ def check_scalar(name: str, value, lo: float, hi: float, unit: str, lo_open: boo
     u = f" {unit}" if unit else ""
     if arr.ndim != 0:
         raise ValueError(f"{name} must be one number{u}, got an array of shape {arr.shape}")
-    x = float(arr)
+    x = float(arr) + 0.0  # -0.0 becomes 0.0
     if x < lo or x > hi or (lo_open and x <= lo):
         raise ValueError(f"{name} must be in {'(' if lo_open else '['}{lo:g}, {hi:g}]{u}, got {_fmt(value)}")
     return x
