@@ -15,7 +15,7 @@ import html
 from collections import Counter
 
 from softgrasp.results import load_results
-from softgrasp.verdict import MEANING, VERDICTS
+from softgrasp.verdict import BASES, MEANING, VERDICTS, verdict_of
 from softgrasp.viz.tables import Cell, format_value, html_table, verdict_cell
 
 PENDING = "pending"
@@ -87,6 +87,22 @@ def unlisted(claims: list[dict], results: dict[str, dict]) -> list[tuple[str, st
             for ch, _ in entries]
 
 
+def underived(results: dict[str, dict]) -> list[tuple[str, str, str]]:
+    """``(chapter, id, verdict)`` of entries whose verdict the rule cannot give on their basis.
+
+    An entry made by :func:`softgrasp.verdict.judge` always passes; one typed by hand
+    (no basis, an unknown basis, or a verdict its basis cannot lead to) is listed.
+    """
+    out = []
+    for cid, entries in _reported(results).items():
+        for chapter, e in entries:
+            basis, v = e.get("basis"), e.get("verdict")
+            possible = {verdict_of(a, basis) for a in (True, False, None)} if basis in BASES else set()
+            if v not in possible:
+                out.append((chapter, cid, str(v)))
+    return out
+
+
 def counts(table: list[dict]) -> dict[str, int]:
     """How many claims have each verdict: every verdict of the scale, in its order (zeros included)."""
     tally = Counter(r["verdict"] for r in table)
@@ -154,6 +170,11 @@ def render(results_dir, claims: list[dict] | None = None, link_chapters: bool = 
     if stray:
         items = ", ".join(f"<code>{html.escape(cid)}</code> ({html.escape(ch)})" for ch, cid in stray)
         parts.append(f"<p><strong>Results naming no claim in claims.csv:</strong> {items}</p>")
+    hand = underived(results)
+    if hand:
+        items = ", ".join(f"<code>{html.escape(cid)}</code> ({html.escape(ch)}: {html.escape(v)})" for ch, cid, v in hand)
+        parts.append(f"<p><strong>Verdicts not derived by softgrasp.verdict (no basis, or one its basis cannot "
+                     f"give):</strong> {items}</p>")
     parts.append(table_html(table, link_chapters))
     return "\n".join(parts)
 

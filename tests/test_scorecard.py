@@ -128,3 +128,16 @@ def test_the_scale_is_on_the_scorecard_page():
         assert f">{v}</td>" in page and MEANING[v].replace("'", "&#x27;") in page
     nb = runner.read_source(runner.source_path(runner.NOTEBOOKS_DIR, "scorecard"))
     assert any("scorecard.show_scale()" in c.source for c in nb.cells if c.cell_type == "code")
+
+
+def test_a_verdict_typed_by_hand_is_flagged(tmp_path):
+    claims = [{"id": f"c{i}", "statement": "s", "paper_value": "1", "unit": "-", "source": "Table 2",
+               "chapter": "ch"} for i in range(3)]
+    save_chapter("ch", [judge("c0", ours=1.0, agrees=True, basis="construction", assumption="built so"),
+                        dict(id="c1", our_value=1.0, unit="", tolerance="t", verdict="reproduced", note=""),
+                        dict(judge("c2", ours=1.0, agrees=True, basis="construction", assumption="a"),
+                             verdict="reproduced")], tmp_path, None)
+    results = scorecard.load_results(tmp_path)
+    assert scorecard.underived(results) == [("ch", "c1", "reproduced"), ("ch", "c2", "reproduced")]
+    assert "not derived by softgrasp.verdict" in scorecard.render(tmp_path, claims)
+    assert scorecard.underived(scorecard.load_results("/nonexistent-results")) == []
