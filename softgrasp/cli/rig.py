@@ -36,8 +36,9 @@ def register(sub) -> None:
     p.set_defaults(func=experiment_cmd)
 
 
-def _fmt(v, spec="8.2f"):
-    return f"{v:{spec}}" if v is not None else f"{'not held':>8}"
+def _fmt(v, spec="8.2f", missing="not held"):
+    width = int(spec.split(".")[0])
+    return f"{v:{spec}}" if v is not None else f"{missing:>{width}}"
 
 
 def experiment_cmd(args) -> int:
@@ -65,8 +66,8 @@ def experiment_cmd(args) -> int:
              f"seed {seed}; minimum ventilation pressure (kPa) over the trials that held",
              f"{'mass (g)':>9} {'optimal':>8} {'sd':>6} {'random':>8} {'sd':>6} {'held opt':>9} {'held rnd':>9}"]
     for r in out["rows"]:
-        lines.append(f"{r['mass_g']:9.4g} {_fmt(r['optimal_mean_kpa'])} {_fmt(r['optimal_sd_kpa'], '6.2f')} "
-                     f"{_fmt(r['random_mean_kpa'])} {_fmt(r['random_sd_kpa'], '6.2f')} "
+        lines.append(f"{r['mass_g']:9.4g} {_fmt(r['optimal_mean_kpa'])} {_fmt(r['optimal_sd_kpa'], '6.2f', '-')} "
+                     f"{_fmt(r['random_mean_kpa'])} {_fmt(r['random_sd_kpa'], '6.2f', '-')} "
                      f"{r['held_fraction_optimal']:9.2f} {r['held_fraction_random']:9.2f}")
     red = out["mean_reduction_pct"]
     lines.append("mean reduction at the optimal position: " + (f"{red:.2f} % (simulated; the paper measured 13.05 %)"
