@@ -184,3 +184,24 @@ def test_scheduler_address_is_checked():
     for bad in ("127.0.0.1:8786", "tcp://host", "tcp://:80", "tcp://h:0"):
         with pytest.raises(ValueError, match="scheduler must be"):
             ex.check_scheduler(bad)
+
+
+def test_holding_program_agrees_with_force_hold_socp(sized):
+    """Once every finger touches, the holding pressure is force.hold_socp's with the normal forces pinned."""
+    force = pytest.importorskip("softgrasp.force")
+    s = experiments.sphere_setup(sized)
+    pose, c = protocol.place(s, "random", protocol.trial_rng(3, "random", 1))
+    centre = np.array([pose.x, pose.y, pose.z])
+    mass, mu = 0.4, 0.5
+    mine = holding.holding_pressure(c, centre, mass, mu, sized.max_pressure)
+    assert mine.held and mine.pressure > c.touch_pressure.max()
+    n_in = -c.normal
+    ref = np.where(np.abs(n_in[:, 2:3]) < 0.9, [[0.0, 0.0, 1.0]], [[1.0, 0.0, 0.0]])
+    t1 = np.cross(n_in, ref)
+    t1 /= np.linalg.norm(t1, axis=1, keepdims=True)
+    frames = np.stack([t1, np.cross(n_in, t1), n_in], axis=-1)
+    kpa = 1e3  # s in kPa keeps hold_socp's program of order 1
+    other = force.hold_socp(c.point - centre, frames, mu, [0, 0, mass * holding.G_EARTH, 0, 0, 0],
+                            offset=-c.slope * c.touch_pressure, slope=c.slope * kpa, normal="equal")
+    assert other.feasible
+    assert mine.pressure == pytest.approx(other.s * kpa, rel=1e-6)
