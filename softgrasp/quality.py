@@ -26,7 +26,7 @@ from math import comb
 import numpy as np
 from scipy.spatial import ConvexHull, QhullError
 
-from softgrasp import grasp, validate
+from softgrasp import force, grasp, validate
 
 EPSILON_FACETS_MAX = 64
 """Most edges of the polygonal cone used by the epsilon metrics."""
@@ -228,8 +228,6 @@ def quality(alpha, beta, radius, mu=None, mass=None, variant: str = "corrected",
     ``mass`` (kg): ``min_normal_force_n`` (``inf`` if it cannot hold) and
     ``feasible``, with the friction cone ``cone`` (``facets`` for the polygons).
     """
-    from softgrasp import force  # force imports nothing from here; this keeps the layering one way
-
     c = grasp.contacts(alpha, beta)
     if c.alpha.ndim != 1:
         raise ValueError(f"alpha and beta must be one grasp, shape (n,), got {c.alpha.shape}")
