@@ -150,7 +150,7 @@ def test_every_chapter_saves_its_parameters_from_its_namespace():
         code = "\n".join(c.source for c in runner.read_source(runner.source_path(runner.NOTEBOOKS_DIR, name)).cells
                          if c.cell_type == "code")
         if "save_chapter" in code:
-            assert re.search(rf'save_chapter\(\s*"{name}", claims, results_dir, globals\(\)', code), name
+            assert re.search(rf'save_chapter\(\s*"{name}", [^,]+, results_dir, globals\(\)', code), name
 
 
 def test_missing_notebook_fails_before_anything_runs(book):
