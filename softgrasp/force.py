@@ -9,7 +9,7 @@ and a linear program with a polyhedral one (``"inner"``: inscribed polygon, an
 upper bound; ``"outer"``: circumscribed, a lower bound).
 
 The exact cone is solved with Clarabel, an interior-point conic solver, called
-directly: the problems are small and dense (at most 25 variables), so a
+directly: the problems are small and dense (at most 25 variables and 39 constraint rows), so a
 modelling layer such as cvxpy would cost more than the solve, and cvxpy is not
 a dependency. The polyhedral LPs use HiGHS through ``scipy.optimize.linprog``.
 
@@ -132,11 +132,8 @@ def _solve_socp(Geq, mu, w, offset, slope, equal=False):
     A[k, -1] = -1.0  # s >= 0
     q = np.zeros(nv)
     q[-1] = 1.0
-    zero = 6 + (n if equal else 0)
-    if equal:  # the normal bounds join the zero cone
-        order = np.r_[np.arange(6), np.arange(6, 6 + n), np.arange(6 + n, rows)]
-        A, b = A[order], b[order]
-    cones = [clarabel.ZeroConeT(zero), clarabel.NonnegativeConeT(1 if equal else n + 1)]
+    # rows: 6 balance (zero cone), n normal bounds (nonnegative, or zero with equal), s >= 0, n Lorentz cones
+    cones = [clarabel.ZeroConeT(6 + n if equal else 6), clarabel.NonnegativeConeT(1 if equal else n + 1)]
     cones += [clarabel.SecondOrderConeT(3)] * n
     settings = clarabel.DefaultSettings()
     settings.verbose = False
