@@ -164,3 +164,20 @@ def test_run_notebooks_refuses_bad_paths_with_one_line(tmp_path):
         assert code == 2 and len(err.strip().splitlines()) == 1 and "Traceback" not in err, (tail, err)
 
     fuzz()
+
+
+@pytest.mark.parametrize("flag,value,says", [
+    ("--output-dir", "{tmp}/file/below", "--output-dir must be a folder, got {tmp}/file/below, which lies under the file"),
+    ("--output-dir", "/proc/softgrasp-out", "--output-dir must be a folder that can be written"),
+    ("--results-dir", "{tmp}/file", "--results-dir must be a folder, got the file"),
+    ("--notebooks-dir", "{tmp}/missing", "--notebooks-dir must be an existing folder"),
+    ("--notebooks-dir", "{tmp}", "--notebooks-dir must hold index.txt"),
+    ("--toc", "{tmp}/file/toc.yml", "--toc must be a file in a folder, got {tmp}/file/toc.yml, which lies under the file {tmp}/file"),
+    ("--toc", "{tmp}", "--toc must be a file, got the folder"),
+])
+def test_run_notebooks_checks_each_path_flag_before_it_starts(tmp_path, flag, value, says):
+    (tmp_path / "file").write_text("not a folder")
+    tmp = str(tmp_path.resolve())
+    code, out, err = call(["run-notebooks", "--quick", flag, value.format(tmp=tmp)])
+    assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
+    assert says.format(tmp=tmp) in err

@@ -74,6 +74,9 @@ def check_paths(args) -> None:
         raise ValueError(f"--toc must be a file, got the folder {toc}")
     if toc.exists() and not os.access(toc, os.W_OK):
         raise ValueError(f"--toc must be a file that can be written, got {toc}")
+    ancestor = next(p for p in toc.parents if p.exists())
+    if not ancestor.is_dir():
+        raise ValueError(f"--toc must be a file in a folder, got {toc}, which lies under the file {ancestor}")
     _writable_folder("--toc", toc.parent, "a file in a folder")
 
 
