@@ -136,25 +136,28 @@ def _epsilon_linf(W) -> float:
     for poly, edge in _face_choices(n):
         other = [i for i in range(n) if i not in poly and i not in edge]
         rest = W[other].reshape(-1, 6)
-        for U, J, bound in _normals(tangents, edges, poly, edge):
-            good = np.einsum("nx,nx->n", U, U) > (1e-10 * bound) ** 2  # five independent directions
-            U, J = U[good], J[good]
-            side = np.stack([np.einsum("nx,nx->n", U, beyond[i][J[:, e]]) for e, i in enumerate(edge)], 1)
+        grid = "abcde"[:len(edge)]
+        for U, first, bound in _normals(tangents, edges, poly, edge):  # U: (len(first), m, ..., m, 6)
+            pick = [first] + [slice(None)] * (len(edge) - 1)
+            side = [np.einsum(f"{grid}x,{grid[e]}x->{grid}", U, beyond[i][pick[e]]) for e, i in enumerate(edge)]
+            good = np.einsum(f"{grid}x,{grid}x->{grid}", U, U) > (1e-10 * bound) ** 2  # five independent rows
             tol = 1e-12 * bound
-            outward = np.all(side <= tol, 1), np.all(side >= -tol, 1)  # every edge is the top face of u / of -u
-            U, J = np.concatenate([U[outward[0]], -U[outward[1]]]), np.concatenate([J[outward[0]], J[outward[1]]])
-            if len(U) == 0:
-                continue
-            # h(u): the chosen edges and polygons are top faces (u . w is the same along them) ...
-            h = sum(np.einsum("nx,nx->n", U, W[i][J[:, e]]) for e, i in enumerate(edge))
-            h = h + sum(U @ W[i, 0] for i in poly)
-            if other:  # ... the other contacts need the largest u . w over their vertices
-                P = (rest @ U.T).reshape(len(other), m, -1)
-                hi = P[:, 0].copy()
-                for j in range(1, m):
-                    np.maximum(hi, P[:, j], out=hi)
-                h = h + hi.sum(0)
-            best = min(best, float(np.min(h / np.linalg.norm(U, axis=1))))
+            for sign, top in ((1.0, np.all([s_ <= tol for s_ in side], 0)), (-1.0, np.all([s_ >= -tol for s_ in side], 0))):
+                idx = np.nonzero(good & top)  # every chosen edge is the top face of its polygon along sign * u
+                if len(idx[0]) == 0:
+                    continue
+                u = sign * U[idx]
+                # h(u): along the chosen edges and polygons u . w is the same at every vertex ...
+                h = sum(np.einsum("nx,nx->n", u, W[i][first[idx[0]] if e == 0 else idx[e]])
+                        for e, i in enumerate(edge))
+                h = h + sum(u @ W[i, 0] for i in poly)
+                if other:  # ... the other contacts need their largest u . w
+                    P = (rest @ u.T).reshape(len(other), m, -1)
+                    hi = P[:, 0].copy()
+                    for j in range(1, m):
+                        np.maximum(hi, P[:, j], out=hi)
+                    h = h + hi.sum(0)
+                best = min(best, float(np.min(h / np.linalg.norm(u, axis=1))))
     return max(0.0, best) if np.isfinite(best) else 0.0
 
 
@@ -170,7 +173,8 @@ def _face_choices(n):
 def _normals(tangents, edges, poly, edge):
     """Candidate normals orthogonal to the polygons ``poly`` and to one edge of each contact in ``edge``.
 
-    Yields chunks ``(U (N, 6), J (N, k) edge indices, scale)``. The normal of five
+    Yields chunks ``(U, first, scale)``: ``U[a, j2, ..., jk]`` (shape ``(len(first), m, ..., m, 6)``) is
+    the normal for edge ``first[a]`` of the first edge contact and ``j2..jk`` of the others. The normal of five
     vectors is their generalised cross product (6 cofactors), multilinear in
     the rows: each edge of contact ``i`` is a combination of its two polygon
     directions, so the products are formed once for those directions and
@@ -193,13 +197,10 @@ def _normals(tangents, edges, poly, edge):
     letters = "abcde"[:k]
     spec = "".join(f",{letters[e].upper()}{letters[e]}" for e in range(1, k))
     V = np.einsum(f"{letters}x{spec}->a{letters[1:].upper()}x", T, *coef[1:], optimize=k > 2).reshape(2, -1)
-    rest = np.indices((m,) * (k - 1)).reshape(k - 1, -1).T if k > 1 else np.zeros((1, 0), int)  # contacts 2..k
-    step = max(1, _CHUNK // len(rest))
+    step = max(1, _CHUNK // m ** (k - 1))
     for start in range(0, m, step):
         first = np.arange(start, min(m, start + step))
-        U = (coef[0][first] @ V).reshape(-1, 6)
-        J = np.column_stack([np.repeat(first, len(rest)), np.tile(rest, (len(first), 1))])
-        yield U, J, bound
+        yield (coef[0][first] @ V).reshape((len(first),) + (m,) * (k - 1) + (6,)), first, bound
 
 
 def singular_values(alpha, beta, radius, scaled: bool = True):
