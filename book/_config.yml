@@ -26,7 +26,7 @@ parse:
     - substitution
 
 html:
-  favicon: ""
+  favicon: "_static/favicon.svg"
   use_edit_page_button: false
   use_repository_button: false
   use_issues_button: false
@@ -90,6 +90,8 @@ sphinx:
       use_download_button: true
       use_fullscreen_button: true
       use_source_button: false
+    html_context:
+      default_mode: light  # with no mode set the theme logs a console error on every page
     html_show_sourcelink: false
     nb_merge_streams: true
     bibtex_default_style: plain

@@ -150,8 +150,8 @@ _SCRIPT = """
     }
     return {i: i, j: j, k: k, m: m, eta: D.eta[i][j], F: F, P: P};
   }
-  function traces(s) {
-    var g = D.geometry[s.i][s.j], out = [], R = D.radius_mm, x = [], y = [], z = [], n = 24, a, b, r, c;
+  var sphere = (function () {  // built once: Plotly.react redraws only the traces that change
+    var R = D.radius_mm, x = [], y = [], z = [], n = 24, a, b, r, c;
     for (a = 0; a <= n; a++) {
       x.push([]); y.push([]); z.push([]);
       for (b = 0; b <= 2 * n; b++) {
@@ -159,8 +159,11 @@ _SCRIPT = """
         x[a].push(R * Math.sin(r) * Math.cos(c)); y[a].push(R * Math.sin(r) * Math.sin(c)); z[a].push(R * Math.cos(r));
       }
     }
-    out.push({type: "surface", x: x, y: y, z: z, opacity: 0.3, showscale: false, hoverinfo: "skip",
-              colorscale: [[0, "#bbbbbb"], [1, "#bbbbbb"]]});
+    return {type: "surface", x: x, y: y, z: z, opacity: 0.3, showscale: false, hoverinfo: "skip",
+            colorscale: [[0, "#bbbbbb"], [1, "#bbbbbb"]]};
+  })();
+  function traces(s) {
+    var g = D.geometry[s.i][s.j], out = [sphere];
     g.fingers.forEach(function (arc, q) {
       out.push({type: "scatter3d", mode: "lines", name: "finger " + (q + 1), line: {width: 8, color: "#1f77b4"},
                 x: arc.map(function (p) { return p[0]; }), y: arc.map(function (p) { return p[1]; }),
@@ -185,9 +188,26 @@ _SCRIPT = """
     $("force-out").textContent = s.F === null ? "infeasible" : s.F.toFixed(4);
     $("pressure-out").textContent = s.P === null ? "unreachable" : (s.P / 1000).toFixed(1);
     $("holds-out").textContent = (s.F !== null && s.P !== null) ? "yes" : "no";
-    if (window.Plotly) { window.Plotly.react($("plot"), traces(s), layout, {displaylogo: false}); }
     document.getElementById("sg-static-explorer").dataset.rendered = String(Date.now());
+    var key = s.i + "," + s.j;  // the 3D view depends on tilt and spread only
+    if (window.Plotly && key !== drawn && !pending) {
+      pending = true;
+      window.requestAnimationFrame(function () {  // numbers first, the WebGL redraw on the next frame
+        pending = false;
+        var now = state(), t = traces(now), idx = [];
+        if (drawn === null) {
+          window.Plotly.react($("plot"), t, layout, {displaylogo: false});
+        } else {  // move the fingers and contacts only; the sphere stays
+          for (var q = 1; q < t.length; q++) { idx.push(q); }
+          window.Plotly.restyle($("plot"), {x: idx.map(function (q) { return t[q].x; }),
+                                            y: idx.map(function (q) { return t[q].y; }),
+                                            z: idx.map(function (q) { return t[q].z; })}, idx);
+        }
+        drawn = now.i + "," + now.j;
+      });
+    }
   }
+  var drawn = null, pending = false;
   ["tilt", "spread", "mu", "mass"].forEach(function (k) { $(k).addEventListener("input", render); });
   var amd = window.define, el = document.createElement("script");
   window.define = undefined;

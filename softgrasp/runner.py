@@ -50,7 +50,11 @@ _STEM = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]*")
 
 #: Pages of the book that are not notebooks: the landing page and the notes after the chapters.
 BOOK_ROOT = "intro"
-BOOK_NOTES = ("errata",)
+BOOK_NOTES = ("errata", "ledger", "methods")
+
+DEFAULT_TIMEOUT = 900
+"""Seconds one cell of a chapter may run (papermill's ``execution_timeout``) unless the
+chapter's line in ``index.txt`` gives its own as a second column (``<stem> <seconds>``)."""
 
 
 class NotebookFailed(RuntimeError):
@@ -78,6 +82,10 @@ def read_index(path) -> list[str]:
         if not entry:
             continue
         where = f"{path}:{number}"
+        entry, *timeout = entry.split()
+        if len(timeout) > 1 or (timeout and not (timeout[0].isdigit() and int(timeout[0]) > 0)):
+            raise ValueError(f"{where}: the optional second column must be a timeout in whole seconds > 0, "
+                             f"got {' '.join(timeout)!r}")
         for suffix in (".ipynb", SOURCE_SUFFIX):
             if entry.endswith(suffix):
                 raise ValueError(f"{where}: list the stem {entry[:-len(suffix)]!r}, not the file name {entry!r}")
@@ -89,6 +97,17 @@ def read_index(path) -> list[str]:
     if not names:
         raise ValueError(f"{path} lists no notebooks")
     return names
+
+
+def read_timeouts(path) -> dict[str, int]:
+    """Each chapter's cell time limit (s): the second column of ``index.txt``, else :data:`DEFAULT_TIMEOUT`."""
+    read_index(path)  # the same checks
+    out = {}
+    for line in Path(path).read_text(encoding="utf-8").splitlines():
+        fields = line.split("#", 1)[0].split()
+        if fields:
+            out[fields[0]] = int(fields[1]) if len(fields) > 1 else DEFAULT_TIMEOUT
+    return out
 
 
 def select(names: list[str], only=None, flag: str = "only") -> list[str]:
@@ -171,7 +190,7 @@ def _fold_injected_parameters(path) -> None:
     nbformat.write(nb, path)
 
 
-def execute(notebook, output_path, parameters: dict, cwd, progress: bool = True) -> Path:
+def execute(notebook, output_path, parameters: dict, cwd, progress: bool = True, timeout=None) -> Path:
     """Execute one chapter (MyST Markdown) with papermill into ``output_path`` (``.ipynb``), atomically.
 
     The chapter is converted with jupytext into a temporary ``.ipynb`` that
@@ -179,7 +198,7 @@ def execute(notebook, output_path, parameters: dict, cwd, progress: bool = True)
     file beside ``output_path`` that is renamed over it only when every cell
     ran, and deleted otherwise. A failing cell raises :class:`NotebookFailed`
     with the cell's index in the source notebook, its first line and the
-    error's name and value.
+    error's name and value; so does a cell that runs longer than ``timeout`` seconds.
     """
     import tempfile
 
@@ -198,6 +217,7 @@ def execute(notebook, output_path, parameters: dict, cwd, progress: bool = True)
             papermill.execute_notebook(
                 str(source), str(tmp), parameters=parameters, kernel_name=KERNEL, cwd=str(cwd),
                 progress_bar={"desc": notebook.stem, "leave": False} if progress else False,
+                execution_timeout=timeout,
             )
             _fold_injected_parameters(tmp)
     except PapermillExecutionError as exc:
@@ -238,6 +258,7 @@ def run(only=None, quick: bool = False, output_dir=None, results_dir=None, noteb
         raise ValueError(f"output_dir (--output-dir) must be a folder, got the file {output_dir}")
 
     names = read_index(notebooks_dir / INDEX_NAME)
+    timeouts = read_timeouts(notebooks_dir / INDEX_NAME)
     chosen = select(names, only, flag=only_flag)
     missing = [n for n in chosen if not source_path(notebooks_dir, n).is_file()]
     if missing:
@@ -253,5 +274,5 @@ def run(only=None, quick: bool = False, output_dir=None, results_dir=None, noteb
     done = []
     for name in tqdm(chosen, desc="notebooks", unit="notebook", disable=not progress):
         done.append(execute(source_path(notebooks_dir, name), output_dir / f"{name}.ipynb",
-                            parameters, cwd=notebooks_dir, progress=progress))
+                            parameters, cwd=notebooks_dir, progress=progress, timeout=timeouts[name]))
     return done

@@ -1,6 +1,7 @@
 """The book: every notebook of the index executed quick, built offline, with its pages.
 
-The slow tests share one quick build of the whole book (session fixture): every notebook
+The slow tests share one quick build of the whole book (the session fixture ``quick_book`` of
+tests/conftest.py, which the browser tests read too): every notebook
 listed in notebooks/index.txt run with quick=True into a temporary copy of book/, the
 browser assets vendored with npm pack, then `jupyter-book build`. A notebook listed in the
 index but missing fails the build (and these tests), it is not skipped.
@@ -10,9 +11,6 @@ from __future__ import annotations
 
 import importlib.util
 import re
-import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -31,25 +29,6 @@ def _offline_module():
 
 
 offline = _offline_module()
-
-
-def _jupyter_book() -> str:
-    beside = Path(sys.executable).with_name("jupyter-book")
-    return str(beside) if beside.exists() else (shutil.which("jupyter-book") or "jupyter-book")
-
-
-@pytest.fixture(scope="session")
-def quick_book(tmp_path_factory) -> Path:
-    """Build the whole book with quick settings in a temporary folder; return its html folder."""
-    root = tmp_path_factory.mktemp("quick-book")
-    book = root / "book"
-    shutil.copytree(BOOK, book, ignore=shutil.ignore_patterns(
-        "_build", "notebooks", "vendor", "_toc.yml", "__pycache__", ".ipynb_checkpoints"))
-    offline.vendor(book / "_static" / "vendor", quiet=True)
-    runner.run(quick=True, output_dir=book / "notebooks", results_dir=root / "results", progress=False)
-    proc = subprocess.run([_jupyter_book(), "build", str(book)], capture_output=True, text=True)
-    assert proc.returncode == 0, f"jupyter-book build failed:\n{proc.stdout[-4000:]}\n{proc.stderr[-4000:]}"
-    return book / "_build" / "html"
 
 
 def _page(html_dir: Path, name: str) -> str:

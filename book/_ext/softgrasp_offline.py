@@ -106,6 +106,20 @@ def _unpack(tarball: Path, keep: tuple[str, ...], dest: Path) -> None:
         tar.extractall(dest, members=members, **kwargs)
 
 
+def npm_fetch(name: str, version: str, integrity: str, workdir) -> Path:
+    """``npm pack name@version`` into ``workdir``, checked against its pinned sha512 ``integrity``."""
+    tarball = _npm_pack(f"{name}@{version}", Path(workdir))
+    got = _sha512(tarball)
+    if got != integrity:
+        raise RuntimeError(f"{name}@{version}: the registry's tarball has {got}, expected {integrity}")
+    return tarball
+
+
+def unpack(tarball, keep: tuple[str, ...], dest) -> None:
+    """Extract ``package/<keep...>`` of an npm tarball into ``dest`` (as ``dest/<keep...>``)."""
+    _unpack(Path(tarball), keep, Path(dest))
+
+
 def vendor(dest=VENDOR_DIR, quiet: bool = False) -> Path:
     """Fetch the pinned packages into ``dest`` unless the right versions are already there.
 
@@ -120,10 +134,7 @@ def vendor(dest=VENDOR_DIR, quiet: bool = False) -> Path:
             continue
         with tempfile.TemporaryDirectory(dir=dest, prefix=f".{folder}.") as tmp:
             tmp = Path(tmp)
-            tarball = _npm_pack(f"{name}@{version}", tmp)
-            got = _sha512(tarball)
-            if got != integrity:
-                raise RuntimeError(f"{name}@{version}: the registry's tarball has {got}, expected {integrity}")
+            tarball = npm_fetch(name, version, integrity, tmp)
             unpacked = tmp / "unpacked"
             _unpack(tarball, keep, unpacked)
             if target.exists():
@@ -219,7 +230,22 @@ def _on_build_finished(app, exception) -> None:
         raise ExtensionError(f"the built book loads {len(found)} resource(s) from the network:\n  {listing}")
 
 
+#: Where the ipywidgets embed manager fetches its icon fonts: its vendored folder. The manager
+#: takes its asset path from its RequireJS module's URL, which without a ``paths`` entry is
+#: ``<page folder>/@jupyter-widgets/html-manager/dist/`` (404s). RequireJS reads a global
+#: ``require`` object defined before it loads as its configuration; this script (first on every
+#: page) defines one, and the later asset-path hook too.
+WIDGETS_ASSETS_JS = (
+    "(function () { var dist = new URL((document.documentElement.dataset.content_root || '') + "
+    "'_static/vendor/html-manager/dist/', window.location.href).href;"
+    " window.__jupyter_widgets_assets_path__ = dist;"
+    " if (typeof window.require === 'undefined') {"
+    " window.require = {paths: {'@jupyter-widgets/html-manager/dist': dist.slice(0, -1)}}; } })();"
+)
+
+
 def setup(app):
+    app.add_js_file(None, body=WIDGETS_ASSETS_JS, priority=1)
     # jupyter-book always passes ``comments_config`` for sphinx_comments, which _config.yml
     # leaves out (it loads hypothesis/utterances from the network); declare the value so that
     # Sphinx does not warn about an unknown override.

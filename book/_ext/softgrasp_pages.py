@@ -38,8 +38,12 @@ def read_csv(path) -> list[dict]:
         return list(csv.DictReader(f))
 
 
-def ledger(figures_csv=None, notebooks_dir=None) -> list[dict]:
-    """The ledger's rows with their derived ``status`` (one of :data:`KINDS` or :data:`PENDING`)."""
+def ledger(figures_csv=None, notebooks_dir=None, built=None) -> list[dict]:
+    """The ledger's rows with their derived ``status`` (one of :data:`KINDS` or :data:`PENDING`).
+
+    ``built``: the documents of the build at hand (Sphinx's ``env.found_docs``); a chapter
+    counts only if it is listed, exists, and (when ``built`` is given) is part of this build.
+    """
     from softgrasp import runner
 
     root = repo_root()
@@ -52,7 +56,8 @@ def ledger(figures_csv=None, notebooks_dir=None) -> list[dict]:
             raise ValueError(f"figures.csv: {row['item']}: kind must be one of {', '.join(KINDS)}, got {kind!r}")
         if kind == "not reproducible":
             status = kind
-        elif chapter and chapter in listed and (notebooks_dir / f"{chapter}.md").is_file():
+        elif (chapter and chapter in listed and (notebooks_dir / f"{chapter}.md").is_file()
+              and (built is None or f"notebooks/{chapter}" in built)):
             status = kind
         else:
             status = PENDING
@@ -103,7 +108,7 @@ def _directive(render):
             for dep in ("data/paper/figures.csv", "data/paper/assumptions.csv", "notebooks/index.txt"):
                 self.env.note_dependency(str(root / dep))
             container = nodes.container(classes=["sg-generated-table"])
-            text = render()
+            text = render(self.env)
             self.state.nested_parse(StringList(text.splitlines(), source=self.get_source_info()[0]),
                                     self.content_offset, container)
             return [container]
@@ -111,7 +116,19 @@ def _directive(render):
     return Table
 
 
+#: sphinx-book-theme hides the right sidebar while a full-width or margin cell is in view, and
+#: throws a TypeError (a console error) on a page that has no right sidebar at all (no section
+#: headings, e.g. the scorecard). An empty, hidden one on such pages keeps its script quiet.
+SECONDARY_SIDEBAR_JS = (
+    "document.addEventListener('DOMContentLoaded', function () {"
+    " if (!document.querySelector('div.bd-sidebar-secondary')) {"
+    " var d = document.createElement('div'); d.className = 'bd-sidebar-secondary'; d.hidden = true;"
+    " document.body.appendChild(d); } });"
+)
+
+
 def setup(app):
-    app.add_directive("sg-ledger", _directive(lambda: ledger_markdown(ledger())))
-    app.add_directive("sg-assumptions", _directive(assumptions_markdown))
+    app.add_js_file(None, body=SECONDARY_SIDEBAR_JS, priority=2)
+    app.add_directive("sg-ledger", _directive(lambda env: ledger_markdown(ledger(built=env.found_docs))))
+    app.add_directive("sg-assumptions", _directive(lambda env: assumptions_markdown()))
     return {"version": "1.0", "parallel_read_safe": True, "parallel_write_safe": True}

@@ -7,6 +7,9 @@ address and runs until Ctrl-C, which stops Voila and its kernel and removes the 
 
 from __future__ import annotations
 
+import json
+import os
+import re
 import shutil
 import signal
 import socket
@@ -49,10 +52,31 @@ def write_notebook(folder) -> Path:
     return path
 
 
+TEMPLATE = "softgrasp"
+_CDN_LINK = re.compile(r'\s*<link[^>]*href="https?://[^"]*"[^>]*>')
+
+
+def write_template(folder) -> Path:
+    """A Voila template ``softgrasp`` under ``folder`` (a ``JUPYTER_PATH`` entry): Voila's own ``lab``
+    template without its two CDN stylesheet links (Font Awesome icons, which the explorer does not
+    use), so that the page asks nothing of the network. Returns the ``JUPYTER_PATH`` entry."""
+    import voila.paths
+
+    lab = next(Path(d) / "index.html.j2" for d in voila.paths.collect_template_paths(["voila"], "lab")
+               if (Path(d) / "index.html.j2").is_file())
+    target = Path(folder) / "jupyter" / "voila" / "templates" / TEMPLATE
+    target.mkdir(parents=True, exist_ok=True)
+    (target / "index.html.j2").write_text(_CDN_LINK.sub("", lab.read_text(encoding="utf-8")), encoding="utf-8")
+    (target / "conf.json").write_text(json.dumps({"base_template": "lab"}), encoding="utf-8")
+    return Path(folder) / "jupyter"
+
+
 def voila_command(notebook, port: int) -> list[str]:
     """The Voila command line that serves ``notebook`` on ``HOST:port`` without opening a browser."""
     return [sys.executable, "-m", "voila", str(notebook), f"--port={port}", f"--Voila.ip={HOST}", "--no-browser",
-            "--show_tracebacks=False", "--theme=light"]
+            "--show_tracebacks=False", "--theme=light", f"--template={TEMPLATE}",
+            # JupyterLab's jupytext extension (for the chapters) fails to load inside Voila
+            "--VoilaConfiguration.extension_denylist=['jupyterlab-jupytext']"]
 
 
 def _run(args) -> int:
@@ -63,9 +87,11 @@ def _run(args) -> int:
     port = args.port or free_port()
     folder = Path(tempfile.mkdtemp(prefix="softgrasp-explore-"))
     notebook = write_notebook(folder)
+    env = dict(os.environ)
+    env["JUPYTER_PATH"] = os.pathsep.join(p for p in (str(write_template(folder)), env.get("JUPYTER_PATH")) if p)
     # Voila in its own session: Ctrl-C reaches this process only, which then stops Voila cleanly.
     log = open(folder / "voila.log", "w")
-    proc = subprocess.Popen(voila_command(notebook, port), cwd=folder, start_new_session=True,
+    proc = subprocess.Popen(voila_command(notebook, port), cwd=folder, start_new_session=True, env=env,
                             stdout=log, stderr=subprocess.STDOUT)
     sys.stdout.write(f"softgrasp explore: serving the grasp explorer at http://{HOST}:{port}/ (Ctrl-C stops it)\n")
     sys.stdout.flush()
