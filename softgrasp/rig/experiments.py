@@ -67,14 +67,16 @@ def table2_angles():
 
 
 def sphere_setup(finger, protocol: Protocol | None = None, radius: float = RADIUS,
-                 mount_angle: float = MOUNT_ANGLE) -> Setup:
+                 mount_angle: float = MOUNT_ANGLE, angles=None) -> Setup:
     """The hand whose fingers touch the sphere at Table 2's contacts, at that (optimal) pose.
 
     The palm's mounts sit at Table 2's azimuths, tilted out by ``mount_angle`` (rad), at
     the radius where a finger's tip is tangent to the sphere at Table 2's alpha
-    (:meth:`Hand.for_sphere`).
+    (:meth:`Hand.for_sphere`). ``angles``: another optimum ``(alpha, betas)`` (rad; one
+    polar angle for all fingers, e.g. the optimiser's) in place of Table 2's.
     """
-    a, b = table2_angles()
+    a, b = table2_angles() if angles is None else (np.full(len(angles[1]), float(angles[0])),
+                                                     np.asarray(angles[1], dtype=float))
     h = Hand.for_sphere(finger, radius, float(a[0]), b, mount_angle)
     return Setup(h, Sphere(radius), h.sphere_pose(radius, float(a[0])), protocol or Protocol(), (a, b))
 
