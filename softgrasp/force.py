@@ -97,7 +97,7 @@ def friction_cone(mu, facets: int = 8, cone: str = "inner"):
     ``outer``: the circumscribed polygon (facets tangent at ``2 pi j / m``; its
     largest coefficient is ``mu / cos(pi/m)``).
     """
-    mu = grasp.check_scalar("mu", mu, 0.0, grasp.MU_MAX, "", lo_open=True)
+    mu = grasp.check_mu_value(mu)
     validate.choice("cone", cone, grasp.POLYHEDRAL)
     return _friction_cone(mu, grasp.check_facets(facets), cone)
 
@@ -118,22 +118,26 @@ def _solve_socp(Geq, mu, w, offset, slope, equal=False):
     Returns ``(status, x)`` with ``x = (f_1, ..., f_n, s)``.
     """
     n = len(mu)
+    Geq, w = _independent_rows(Geq, w)
+    if Geq is None:
+        return "PrimalInfeasible", np.zeros(0)  # no contact forces at all make this wrench
+    r = len(w)
     nv = 3 * n + 1
-    rows = 6 + n + 1 + 3 * n
+    rows = r + n + 1 + 3 * n
     A = np.zeros((rows, nv))
     b = np.zeros(rows)
-    A[:6, :-1], b[:6] = Geq, w  # Eq. (12): zero cone
-    k = 6 + n
+    A[:r, :-1], b[:r] = Geq, w  # Eq. (12): zero cone
+    k = r + n
     for i in range(n):
-        A[6 + i, 3 * i + 2], A[6 + i, -1], b[6 + i] = 1.0, -slope[i], offset[i]  # f_in <= offset + slope s
+        A[r + i, 3 * i + 2], A[r + i, -1], b[r + i] = 1.0, -slope[i], offset[i]  # f_in <= offset + slope s
         A[k + 1 + 3 * i, 3 * i + 2] = -mu[i]  # Eq. (14): (mu f_n, f_t1, f_t2) in the Lorentz cone
         A[k + 2 + 3 * i, 3 * i] = -1.0
         A[k + 3 + 3 * i, 3 * i + 1] = -1.0
     A[k, -1] = -1.0  # s >= 0
     q = np.zeros(nv)
     q[-1] = 1.0
-    # rows: 6 balance (zero cone), n normal bounds (nonnegative, or zero with equal), s >= 0, n Lorentz cones
-    cones = [clarabel.ZeroConeT(6 + n if equal else 6), clarabel.NonnegativeConeT(1 if equal else n + 1)]
+    # rows: r balance (zero cone), n normal bounds (nonnegative, or zero with equal), s >= 0, n Lorentz cones
+    cones = [clarabel.ZeroConeT(r + n if equal else r), clarabel.NonnegativeConeT(1 if equal else n + 1)]
     cones += [clarabel.SecondOrderConeT(3)] * n
     settings = clarabel.DefaultSettings()
     settings.verbose = False
@@ -141,6 +145,22 @@ def _solve_socp(Geq, mu, w, offset, slope, equal=False):
     solver = clarabel.DefaultSolver(sparse.csc_matrix((nv, nv)), q, sparse.csc_matrix(A), b, cones, settings)
     sol = solver.solve()
     return str(sol.status), np.asarray(sol.x)
+
+
+def _independent_rows(Geq, w, tol=1e-10):
+    """Eq. (12) with its redundant rows removed (two contacts, repeated contacts: rank(G) < 6).
+
+    Returns ``(M, v)`` with ``M f = v`` equivalent to ``Geq f = w``, or ``(None, None)``
+    when ``w`` is outside the range of ``Geq`` (no contact forces make it).
+    Interior-point solvers stall on rank-deficient equalities; this keeps them well posed.
+    """
+    U, S, Vt = np.linalg.svd(Geq, full_matrices=False)
+    r = int(np.sum(S > tol * S[0]))
+    if r == len(w):
+        return Geq, w
+    if np.linalg.norm(w - U[:, :r] @ (U[:, :r].T @ w)) > 1e-9 * max(1.0, np.linalg.norm(w)):
+        return None, None
+    return S[:r, None] * Vt[:r], U[:, :r].T @ w
 
 
 def _solve_lp(Geq, mu, m, cone):
@@ -234,7 +254,7 @@ def min_grasp_force(alpha, beta, radius, mass, mu, facets: int = 8, cone: str = 
     polygon never has less than ``mu cos(pi/m)`` of friction.
 
     ``alpha``, ``beta`` (rad) of shape ``(n,)``; ``mass`` in ``[0, 1000]`` kg,
-    ``mu`` in ``(0, 10]``. A grasp that cannot hold the object returns
+    ``mu`` in ``[0.001, 10]``. A grasp that cannot hold the object returns
     ``feasible=False`` and force ``inf``; a solver failure raises :class:`SolverError`.
     """
     c = grasp.contacts(alpha, beta)
@@ -243,7 +263,7 @@ def min_grasp_force(alpha, beta, radius, mass, mu, facets: int = 8, cone: str = 
                          "use min_normal_force for a batch")
     grasp.check_radius(radius)
     mass = float(grasp.check_scalar("mass", mass, 0.0, grasp.MASS_MAX, "kg"))
-    mu = float(grasp.check_scalar("mu", mu, 0.0, grasp.MU_MAX, "", lo_open=True))
+    mu = grasp.check_mu_value(mu)
     m, weight = _check_cone(cone, facets), mass * _check_g(g)
     w = np.array([0.0, 0.0, weight, 0.0, 0.0, 0.0])
     Geq, Rc, n = c.wrench_map, c.frames, c.n

@@ -196,7 +196,7 @@ def _check(fingers, alpha_range, beta_range, objective, config, mass, mu, seed, 
     if mass is not None:
         mass = float(grasp.check_scalar("mass", mass, 0.0, grasp.MASS_MAX, "kg"))
     if mu is not None:
-        mu = grasp.check_scalar("mu", mu, 0.0, grasp.MU_MAX, "", lo_open=True)
+        mu = grasp.check_mu_value(mu)
     return n, ar, br, check_config(replace(config, **overrides)), mass, mu
 
 

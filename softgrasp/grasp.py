@@ -37,8 +37,9 @@ MIN_FINGERS, MAX_FINGERS = 2, 8
 VARIANTS = ("corrected", "printed")
 RADIUS_RANGE = (1e-3, 10.0)
 """Sphere radii accepted (m): 1 mm to 10 m."""
-MU_MAX = 10.0
-"""Largest friction coefficient accepted (rubber on rubber is about 1-2)."""
+MU_RANGE = (1e-3, 10.0)
+"""Friction coefficients accepted: below any dry friction (PTFE about 0.04) up to far above rubber (1-2);
+the conic solver stays well posed over this range."""
 MASS_MAX = 1000.0
 """Largest object mass accepted (kg); forces scale exactly with the weight."""
 G_MAX = 1000.0
@@ -98,11 +99,16 @@ def check_radius(radius) -> float:
 
 
 def check_mu(mu, name: str = "mu") -> np.ndarray:
-    """Coulomb friction coefficient(s) in ``(0, MU_MAX]``, as a float array (a scalar stays 0-d)."""
+    """Coulomb friction coefficient(s) in :data:`MU_RANGE`, as a float array (a scalar stays 0-d)."""
     arr = check_real(name, mu)
-    if np.any(arr <= 0) or np.any(arr > MU_MAX):
-        raise ValueError(f"{name} must be in (0, {MU_MAX:g}], got {_fmt(mu)}")
+    if np.any(arr < MU_RANGE[0]) or np.any(arr > MU_RANGE[1]):
+        raise ValueError(f"{name} must be in [{MU_RANGE[0]:g}, {MU_RANGE[1]:g}], got {_fmt(mu)}")
     return arr
+
+
+def check_mu_value(mu, name: str = "mu") -> float:
+    """One friction coefficient in :data:`MU_RANGE`."""
+    return check_scalar(name, mu, *MU_RANGE, "")
 
 
 def check_mass(mass, name: str = "mass") -> np.ndarray:

@@ -38,7 +38,7 @@ _CHUNK = 1 << 14
 
 def cone_edges(mu, facets: int = 8):
     """Edges of the inscribed cone with unit normal force: ``(m, 3)`` local forces ``(mu cos p, mu sin p, 1)``."""
-    mu = grasp.check_scalar("mu", mu, 0.0, grasp.MU_MAX, "", lo_open=True)
+    mu = grasp.check_mu_value(mu)
     return _cone_edges(mu, validate.integer("facets", facets, 3, EPSILON_FACETS_MAX))
 
 
@@ -241,7 +241,7 @@ def quality(alpha, beta, radius, mu=None, mass=None, variant: str = "corrected",
     out["min_singular_value"] = float(s[-1])
     out["isotropy"] = float(s[-1] / s[0])
     if mu is not None:
-        mu = grasp.check_scalar("mu", mu, 0.0, grasp.MU_MAX, "", lo_open=True)
+        mu = grasp.check_mu_value(mu)
         edges = _cone_edges(mu, validate.integer("epsilon_facets", epsilon_facets, 3, EPSILON_FACETS_MAX))
         check_linf_cost(c.n, len(edges), "epsilon_facets")
         out["epsilon_l1"] = _epsilon(c, edges, "l1")

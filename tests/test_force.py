@@ -118,7 +118,7 @@ def test_hold_socp_is_the_min_force_with_unit_slope_and_scales_affinely():
 @pytest.mark.parametrize("call,match", [
     (lambda: force.min_grasp_force(*SQUARE, [A, A], 0.3, 0.5), "radius must be one number"),
     (lambda: force.min_grasp_force(*SQUARE, A, [0.3, 0.4], 0.5), "mass must be one number"),
-    (lambda: force.min_grasp_force(*SQUARE, A, 0.3, 11.0), "mu must be in \\(0, 10\\]"),
+    (lambda: force.min_grasp_force(*SQUARE, A, 0.3, 11.0), "mu must be in \\[0.001, 10\\]"),
     (lambda: force.min_grasp_force(*SQUARE, A, 1e20, 0.5), "mass must be in \\[0, 1000\\] kg, got 1e\\+20"),
     (lambda: force.min_grasp_force(*SQUARE, A, 0.3, 0.5, cone="round"), "cone must be one of exact"),
     (lambda: force.min_grasp_force(*SQUARE, A, 0.3, 0.5, facets=10**9), "facets must be an integer in"),

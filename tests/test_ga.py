@@ -108,7 +108,7 @@ def test_require_hold_keeps_only_grasps_that_hold():
     (dict(beta_range=(1.0, 0.5)), "beta_range must be LO HI"),
     (dict(objective="force"), "mass and mu must be given"),
     (dict(objective="force", mass=-1.0, mu=0.5), "mass must be in \\[0, 1000\\] kg"),
-    (dict(objective="force", mass=1.0, mu=0.0), "mu must be in \\(0, 10\\]"),
+    (dict(objective="force", mass=1.0, mu=0.0), "mu must be in \\[0.001, 10\\]"),
     (dict(require_hold=True), "mass and mu must be given for require_hold"),
     (dict(require_hold="yes", mass=0.3, mu=0.5), "require_hold must be True or False"),
     (dict(elite=1000), "elite must be an integer in \\[0, 59\\]"),

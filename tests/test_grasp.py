@@ -256,7 +256,7 @@ def test_bad_load_and_radius():
         grasp.eta(*SQUARE, 10.0000001)  # the value as given, not rounded
     with pytest.raises(ValueError, match="mass must be in \\[0, 1000\\] kg"):
         grasp.min_grasp_force(*SQUARE, A, -0.1, 0.5)
-    with pytest.raises(ValueError, match="mu must be in \\(0, 10\\]"):
+    with pytest.raises(ValueError, match="mu must be in \\[0.001, 10\\]"):
         grasp.min_grasp_force(*SQUARE, A, 0.1, 0.0)
     with pytest.raises(ValueError, match="variant must be one of corrected, printed"):
         grasp.eta(*SQUARE, A, "other")

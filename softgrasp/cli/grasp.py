@@ -27,7 +27,7 @@ def _load_flags(p):
     p.add_argument("--mass-g", type=float,
                    help=f"object mass (g, 0 to {MASS_G_MAX:g}); with it the minimum grasp force is reported")
     p.add_argument("--mu", type=float, default=None,
-                   help=f"Coulomb friction coefficient, (0, {grasp.MU_MAX:g}] (default {DEFAULT_MU}, an "
+                   help=f"Coulomb friction coefficient, {grasp.MU_RANGE[0]:g} to {grasp.MU_RANGE[1]:g} (default {DEFAULT_MU}, an "
                         "assumption: the paper gives none)")
     p.add_argument("--cone", choices=grasp.CONES, default="exact",
                    help="friction cone of the minimum grasp force: exact (default, a second-order cone "
@@ -97,8 +97,7 @@ def _check_load(args):
     mass = None
     if args.mass_g is not None:
         mass = grasp.check_scalar("--mass-g", args.mass_g, 0.0, MASS_G_MAX, "g") / 1000.0
-    mu = DEFAULT_MU if args.mu is None else grasp.check_scalar("--mu", args.mu, 0.0, grasp.MU_MAX, "",
-                                                                lo_open=True)
+    mu = DEFAULT_MU if args.mu is None else grasp.check_mu_value(args.mu, "--mu")
     grasp.check_facets(args.facets, "--facets")
     return mass, mu
 
