@@ -28,8 +28,9 @@ tip touching a sphere tangentially, ``lever = L sinc theta_c`` and ``N`` is exac
 :meth:`softgrasp.finger.FingerModel.contact_force`. What this leaves out: the finger's
 thickness (the arc is the finger's bending face, its bottom layer), friction's own moment
 about the base, the part of the finger beyond a contact that is not at the tip (it would
-curl on and may touch again), the object moving as the forces rise, and the finger's
-stiffness across its plane (out-of-plane normals are taken as they are).
+curl on and may touch again), the object moving as the forces rise, the finger's
+stiffness across its plane (out-of-plane normals are taken as they are), and the palm
+as an obstacle (poses keep the object well below it).
 """
 
 from __future__ import annotations
