@@ -146,3 +146,17 @@ def test_exact_solutions_hold_the_object_wherever_feasible(angles, mu):
         check_equilibrium_and_cones(r, a, b, mu, tol=1e-6)
     else:
         assert not force.min_grasp_force(a, b, A, 0.3, mu, 64, "inner").feasible
+
+
+def test_degenerate_grasps_never_fail_the_solver():
+    # two contacts and repeated contacts leave rank(G) < 6; extreme masses and friction at the range ends
+    rng = np.random.default_rng(7)
+    for k in range(150):
+        n = int(rng.integers(2, 9))
+        a, b = np.round(rng.uniform(0, np.pi, n), 1), np.round(rng.uniform(0, 2 * np.pi, n), 1)
+        if k % 3 == 0:
+            a, b = np.full(n, a[0]), np.full(n, b[0])  # every contact at one point
+        mu, mass = rng.choice([grasp.MU_RANGE[0], 0.5, grasp.MU_RANGE[1]]), rng.choice([1e-300, 0.3, grasp.MASS_MAX])
+        for cone in grasp.CONES:
+            r = force.min_grasp_force(a, b, A, mass, mu, cone=cone)  # raises SolverError on a failure
+            assert r.feasible == np.isfinite(r.max_normal_force)
