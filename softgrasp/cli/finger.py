@@ -12,8 +12,11 @@ import math
 
 import numpy as np
 
-from softgrasp import finger, geometry, material, validate
+from softgrasp import finger, geometry, grasp, material, validate
 from softgrasp.cli import emit
+
+FORCE_MAX = 1e3
+"""Largest contact force the command accepts (N): far beyond any soft finger, a bound for the input."""
 
 
 def _model_flags(p):
@@ -44,10 +47,10 @@ def register(sub) -> None:
 def _pressures(model, values, flag="--pressure-kpa"):
     P = np.array([float(validate.nonnegative(flag, v)) for v in values])  # one value per message
     pmax = model.max_pressure / 1e3
-    for v in P:
-        if v > pmax * (1 + 1e-12):
+    for given, v in zip(values, P):
+        if v > pmax:
             raise ValueError(f"{flag} must be <= {pmax:.6g} kPa (the model's upper limit for this finger and "
-                             f"material: {model.limit_reason}), got {v:g}")
+                             f"material: {model.limit_reason}), got {validate.fmt(given)}")
     return P * 1e3
 
 
@@ -57,8 +60,8 @@ def finger_cmd(args) -> int:
     theta = model.bending_angle(P)
     dx, dy = model.end_displacement(P)
     fb = model.blocked_force(P)
-    rows = [{"pressure_kpa": p / 1e3, "bending_angle_deg": math.degrees(t), "tip_x_mm": x * 1e3,
-             "tip_y_mm": y * 1e3, "blocked_force_n": f} for p, t, x, y, f in zip(P, theta, dx, dy, fb)]
+    rows = [{"pressure_kpa": p / 1e3, "bending_angle_deg": math.degrees(t), "tip_x_mm": x * 1e3 + 0.0,
+             "tip_y_mm": y * 1e3 + 0.0, "blocked_force_n": f} for p, t, x, y, f in zip(P, theta, dx, dy, fb)]
     payload = {"material": args.material, "channel": args.channel, "max_pressure_kpa": model.max_pressure / 1e3,
                "rows": rows}
     lines = [f"finger: material {args.material}, channel {args.channel} (model valid to "
@@ -72,7 +75,9 @@ def finger_cmd(args) -> int:
 
 def pressure_cmd(args) -> int:
     force = float(validate.positive("--force-n", args.force_n))
-    radius = float(validate.positive("--radius-mm", args.radius_mm)) / 1e3
+    validate.in_range("--force-n", force, 0.0, FORCE_MAX, "N")
+    lo_mm, hi_mm = (1e3 * r for r in grasp.RADIUS_RANGE)
+    radius = float(validate.in_range("--radius-mm", args.radius_mm, lo_mm, hi_mm, "mm")) / 1e3
     alpha_deg = float(validate.finite("--alpha", args.alpha))
     model = finger.finger_model(args.material, args.channel)
     lo = 90.0
@@ -81,7 +86,7 @@ def pressure_cmd(args) -> int:
     alpha = math.radians(alpha_deg)
     fmax = float(model.max_contact_force(radius, alpha))
     if force > fmax:
-        raise ValueError(f"--force-n {force:g} N cannot be reached within the model's valid pressure range "
+        raise ValueError(f"--force-n {validate.fmt(force)} N cannot be reached within the model's valid pressure range "
                          f"(<= {model.max_pressure / 1e3:.4g} kPa): the largest reachable force at this contact "
                          f"is {fmax:.4g} N")
     P = float(model.pressure_for_force(force, radius, alpha))
