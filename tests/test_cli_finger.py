@@ -61,7 +61,7 @@ def test_pressure_json_round_trips(capsys):
     (["finger"], "--pressure-kpa"),
     (["pressure", "--force-n", "0", "--radius-mm", "54", "--alpha", "95"], "--force-n must be > 0, got 0"),
     (["pressure", "--force-n", "-1", "--radius-mm", "54", "--alpha", "95"], "--force-n must be > 0"),
-    (["pressure", "--force-n", "0.5", "--radius-mm", "0", "--alpha", "95"], "--radius-mm must be > 0, got 0"),
+    (["pressure", "--force-n", "0.5", "--radius-mm", "0", "--alpha", "95"], "--radius-mm must be in [1, 10000] mm, got 0"),
     (["pressure", "--force-n", "0.5", "--radius-mm", "54", "--alpha", "45"], "--alpha must be in [90, 180] deg"),
     (["pressure", "--force-n", "0.5", "--radius-mm", "54", "--alpha", "95", "--material", "x"],
      "argument --material: invalid choice"),
