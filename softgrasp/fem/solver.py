@@ -1,0 +1,205 @@
+"""Newton's method with load stepping and step cutting, for :class:`softgrasp.fem.model.SectionModel`.
+
+The pressure is ramped from 0 through the requested targets: the first step is
+``first_step`` (1 kPa by default; a large first step starts Newton too far from
+the solution), then each converged step in few iterations doubles the next,
+up to ``max_step``. A step that fails (no convergence in ``max_iterations``, an
+inverted element, a non-finite residual) is cut in half and retried from the
+last converged state; below ``min_step`` the pressure is declared unreachable.
+
+Convergence: the residual's norm, with the pressure rows scaled to forces
+(``mu / h``), below ``rtol`` times the norm of the external load. Every
+iteration's residual norm is kept, so the quadratic convergence near the
+solution can be checked.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+from scipy.sparse.csgraph import reverse_cuthill_mckee
+
+from softgrasp import validate
+
+
+@dataclass(frozen=True)
+class NewtonSettings:
+    """Newton and load-stepping settings (pressures in Pa)."""
+
+    rtol: float = 1e-6
+    max_iterations: int = 12
+    first_step: float = 1e3
+    max_step: float = 5e3
+    min_step: float = 50.0
+    easy_iterations: int = 6
+    line_search: int = 0
+
+
+QUICK = NewtonSettings(rtol=1e-5, first_step=1e3, max_step=10e3)
+"""Quick mode: looser tolerance, larger steps."""
+
+
+class Unreachable(ValueError):
+    """A load the solver could not reach (the message names the parameter)."""
+
+
+@dataclass
+class Step:
+    """One converged load step: pressure (Pa), Newton iterations, residual norms (relative) per iteration."""
+
+    pressure: float
+    iterations: int
+    residuals: list = field(default_factory=list)
+    value: object = None
+
+
+def newton(model, x, fixed, pressure, grasp_ratio=0.0, settings: NewtonSettings = NewtonSettings(), scale_h=1e-3):
+    """Solve ``R(x) = 0`` at ``pressure`` from ``x`` (modified in place on success).
+
+    Returns ``(ok, iterations, residuals)``; ``fixed``: indices of constrained dofs
+    (held at their values in ``x``).
+    """
+    free = np.setdiff1d(np.arange(model.N), fixed)
+    w = np.ones(model.N)
+    w[model.Nu:] = model.mu / scale_h
+    hist = []
+    y = x.copy()
+    S_geo = None  # mixed-integration-point Newton for the stiff bottom layer
+    for it in range(settings.max_iterations + 1):
+        R, K, fn = model.residual(y, pressure, grasp_ratio * pressure, S_geo=S_geo)
+        r = float(np.linalg.norm((w * R)[free]))
+        if it == 0:
+            r0 = r  # no external load (a displacement-driven problem): relative to the first residual
+        ref = fn if fn > 0 else max(r0, 1e-300)
+        hist.append(r / ref)
+        if not np.isfinite(r):
+            return False, it, hist
+        if r <= settings.rtol * ref:
+            x[:] = y
+            return True, it, hist
+        if it == settings.max_iterations:
+            return False, it, hist
+        dx = _solve(K[free][:, free], -R[free])
+        if not np.all(np.isfinite(dx)):
+            return False, it, hist
+        alpha = _line_search(model, y, free, dx, R, pressure, grasp_ratio, settings.line_search)
+        step = np.zeros(model.N)
+        step[free] = alpha * dx
+        S_geo = model.bottom_stress_after(y, step)
+        y += step
+        if model.min_volume_ratio(y) <= 0.0:
+            return False, it, hist
+    return False, settings.max_iterations, hist
+
+
+def _solve(K, b):
+    """Sparse direct solve of ``K x = b``: symmetric diagonal scaling, reverse Cuthill-McKee order, SuperLU.
+
+    The scaling matters: the silicone, the 6.5 GPa bottom layer and the pressure rows
+    differ by ~20 orders of magnitude. The finger is long and thin, so the banded
+    (RCM) order fills in little.
+    """
+    d = 1.0 / np.sqrt(np.maximum(np.abs(K.diagonal()), 1e-300))
+    A = (sp.diags(d) @ K @ sp.diags(d)).tocsr()
+    perm = reverse_cuthill_mckee(A, symmetric_mode=False)
+    lu = spla.splu(A[perm][:, perm].tocsc(), permc_spec="NATURAL", diag_pivot_thresh=0.01)
+    y = np.empty_like(b)
+    y[perm] = lu.solve((d * b)[perm])
+    return d * y
+
+
+def _line_search(model, y, free, dx, R0, pressure, grasp_ratio, n):
+    """Step length along ``dx``: a root of ``g(a) = dx . R(y + a dx)`` (regula falsi), 1 if the full step does not overshoot.
+
+    The stiff bottom layer makes a full Newton step from a rotating state stretch it
+    spuriously (the residual grows like the step squared); the energy along the
+    step is still minimised near the root of ``g`` (the pressure load on closed
+    cavities is conservative).
+    """
+    def g(a):
+        z = y.copy()
+        z[free] += a * dx
+        if model.min_volume_ratio(z) <= 0.0:
+            return math.inf
+        Rt = model.residual(z, pressure, grasp_ratio * pressure, tangent=False)[0]
+        v = float(dx @ Rt[free])
+        return v if math.isfinite(v) else math.inf
+    g0 = float(dx @ R0[free])
+    g1 = g(1.0)
+    if n == 0 or g0 >= 0 or (g1 <= 0.5 * abs(g0) and g1 > -math.inf):
+        return 1.0
+    a0, a1 = 0.0, 1.0
+    for _ in range(n):
+        if not math.isfinite(g1):
+            a1 *= 0.5
+            g1 = g(a1)
+            continue
+        a = a1 - g1 * (a1 - a0) / (g1 - g0)  # regula falsi on [a0, a1]
+        a = min(max(a, 0.02 * a1), 0.98 * a1)
+        ga = g(a)
+        if abs(ga) <= 0.5 * abs(g0):
+            return a
+        if ga < 0:
+            a0, g0 = a, ga
+        else:
+            a1, g1 = a, ga
+    return a1 if math.isfinite(g1) else 0.5 * a1
+
+
+def solve_path(model, fixed, pressures, settings: NewtonSettings = NewtonSettings(), grasp_ratio=0.0,
+               x0=None, progress=None, scale_h=1e-3, monitor=None):
+    """Ramp the pressure through ``pressures`` (Pa, ascending, >= 0); return ``(states, steps)``.
+
+    ``states[i]``: the solution vector at ``pressures[i]``; ``steps``: every converged
+    :class:`Step`. ``grasp_ratio``: the grasp load's contact pressure over the ventilation pressure
+    (both ramp together).
+    ``progress``: an optional tqdm bar, advanced by each converged step's pressure (kPa).
+    ``monitor(x)``: evaluated at every converged step (kept in :attr:`Step.value`),
+    e.g. the tip angle, so that a quantity can be followed (unwrapped) along the path.
+    Raises :class:`Unreachable` naming ``pressure`` if a step cannot be cut small enough.
+    """
+    targets = np.asarray(validate.nonnegative("pressure", pressures), dtype=float).ravel()
+    if np.any(np.diff(targets) < 0):
+        raise ValueError("pressure must be ascending, got " + ", ".join(f"{v:g}" for v in targets))
+    x = np.zeros(model.N) if x0 is None else np.array(x0, dtype=float)
+    fixed = np.union1d(np.asarray(fixed, dtype=int), model.inactive)
+    states, steps = [], []
+    P, dP = 0.0, settings.first_step
+    if targets[0] == 0.0:
+        ok, it, hist = newton(model, x, fixed, 0.0, grasp_ratio, settings, scale_h)
+        steps.append(Step(0.0, it, hist, None if monitor is None else monitor(x)))
+    prev = None  # (pressure, state) of the step before: the secant predictor
+    for target in targets:
+        while P < target:
+            trial = min(P + dP, target)
+            if target - trial < 0.25 * dP:  # no sliver of a step before a target
+                trial = target
+            y = x.copy()
+            if prev is not None and P > prev[0]:
+                y += (trial - P) / (P - prev[0]) * (x - prev[1])
+                if model.min_volume_ratio(y) <= 0.0:
+                    y = x.copy()
+            ok, it, hist = newton(model, y, fixed, trial, grasp_ratio, settings, scale_h)
+            if ok:
+                if progress is not None:
+                    progress.update((trial - P) / 1e3)
+                prev = (P, x.copy())
+                x = y
+                steps.append(Step(trial, it, hist, None if monitor is None else monitor(x)))
+                dP = min(settings.max_step, dP * (2.0 if it <= settings.easy_iterations else 1.0))
+                P = trial
+            else:
+                dP *= 0.5
+                if dP < settings.min_step:
+                    raise Unreachable(f"pressure must be <= {P / 1e3:.4g} kPa for this finger and mesh (Newton "
+                                      f"failed beyond it even with steps of {settings.min_step:g} Pa), "
+                                      f"got {target / 1e3:g} kPa")
+        states.append(x.copy())
+    return states, steps
+
+
+__all__ = ["NewtonSettings", "QUICK", "Unreachable", "Step", "newton", "solve_path"]

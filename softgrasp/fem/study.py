@@ -1,0 +1,192 @@
+"""The channel study: one finite-element finger per channel, ramped through the paper's pressures.
+
+A :class:`Case` names every input (channel, pressures, mesh, material, loads,
+solver mode); :func:`run` meshes the section, ramps the pressure and returns one
+row per pressure with the outputs of Section 2.2 (SI inside, the row in the
+paper's units):
+
+- ``bending_angle_deg``: the angle between the ventilated and the initial
+  position of the finger end (Section 2.2, Fig. 12a): the rotation of the tip
+  face, followed along every load step so that it is not folded into (-180, 180].
+- ``tip_x_mm``, ``tip_y_mm``: the end's displacement in the frame of Fig. 14a (x
+  along the finger from base to tip, y perpendicular, towards the bending side),
+  at the tip's bottom corner (on the bottom layer).
+- ``max_von_mises_mpa``: the raw peak von Mises ("resultant") stress in the
+  silicone, over all quadrature points; ``bottom_von_mises_mpa`` the bottom layer's.
+- ``stress_mpa``: the mesh-converged stress measure, the von Mises stress
+  exceeded on 1 % of the silicone's section area (an area-weighted 99th
+  percentile): a property of the field, not of one point, so it converges as
+  the mesh is refined while a peak at a corner need not.
+- ``newton_iterations``: the Newton iterations spent reaching this pressure from the one before.
+
+``quick`` uses a coarse mesh (2 mm) and a looser Newton tolerance. The Mullins
+case (``mullins_preconditioning`` > 0) first ramps the virgin finger to that
+pressure, keeps the largest virgin energy every quadrature point saw, and then
+ramps the Ogden-Roxburgh-softened finger through the pressures. The grasp case
+(``grasp_force`` > 0) adds the object's reaction as a contact pressure on the
+last ``grasp_length`` of the grasping (bottom) face, ``grasp_force / (width *
+grasp_length)``, growing with the ventilation pressure to its full value at
+the last pressure (softgrasp's assumption: the paper says only "the equivalent
+force 1 N is applied to the grasping surface").
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+from softgrasp import material as mat
+from softgrasp import validate
+from softgrasp.fem import mesh as fmesh
+from softgrasp.fem import solver
+from softgrasp.fem.model import BULK_RATIO, SectionModel
+
+PAPER_PRESSURES = (25e3, 45e3, 65e3, 75e3, 80e3)
+"""The paper's load cases (Pa), Section 2.2."""
+
+QUICK_MESH = 2.0e-3
+"""Element size of the quick mode (m)."""
+
+PRESSURE_LIMIT = 200e3
+"""Largest ventilation pressure the study accepts (Pa); beyond, the finger curls far past self-contact."""
+
+STRESS_QUANTILE = 0.99
+"""The converged stress measure: von Mises stress exceeded on 1 - STRESS_QUANTILE of the silicone's area."""
+
+
+def _mullins_default():
+    from softgrasp.aging import OgdenRoxburgh
+
+    return OgdenRoxburgh()
+
+
+@dataclass(frozen=True)
+class Case:
+    """Every input of one finite-element run (SI units: Pa, m, N)."""
+
+    channel: str = "step"
+    pressures: tuple = PAPER_PRESSURES
+    mesh_size: float | None = None
+    fillet_radius: float = fmesh.FILLET_RADIUS
+    quick: bool = False
+    material: str = "paper"
+    bulk_ratio: float = BULK_RATIO
+    grasp_force: float = 0.0
+    grasp_length: float = 0.01
+    mullins_preconditioning: float = 0.0
+    geometry: tuple = ()  # (field, value) pairs changed from the default FingerGeometry
+
+    def __post_init__(self):
+        from softgrasp.finger import CHANNELS
+
+        validate.choice("channel", self.channel, CHANNELS)
+        P = tuple(float(v) for v in np.atleast_1d(validate.in_range("pressure", self.pressures, 0.0, PRESSURE_LIMIT)))
+        if list(P) != sorted(P) or not P:
+            raise ValueError("pressure must be a non-empty ascending list, got " + ", ".join(f"{v:g}" for v in P))
+        object.__setattr__(self, "pressures", P)
+        h = self.mesh_size if self.mesh_size is not None else (QUICK_MESH if self.quick else fmesh.MESH_SIZE)
+        object.__setattr__(self, "mesh_size", float(validate.positive("mesh_size", h)))
+        validate.nonnegative("grasp_force", self.grasp_force)
+        validate.in_range("mullins_preconditioning", self.mullins_preconditioning, 0.0, PRESSURE_LIMIT)
+        object.__setattr__(self, "geometry", tuple(sorted(dict(self.geometry).items())))
+
+    def finger_geometry(self):
+        return fmesh.FingerGeometry(channel=self.channel, **dict(self.geometry))
+
+    def settings(self) -> solver.NewtonSettings:
+        return solver.QUICK if self.quick else solver.NewtonSettings()
+
+    def inputs(self) -> dict:
+        """Everything the result depends on, resolved (for the cache key and the record)."""
+        g = self.finger_geometry()
+        silicone = mat.as_material(self.material)
+        bottom = mat.preset("table1-bottom")
+        return {"case": asdict(self), "geometry": asdict(g), "silicone": list(silicone.coefficients),
+                "bottom": [bottom.E, bottom.nu], "settings": asdict(self.settings())}
+
+
+def tip_angle(fm: fmesh.FingerMesh, model: SectionModel, x) -> float:
+    """Direction (rad) of the deformed tip face, bottom to top corner."""
+    b, t = fm.tip_nodes
+    X = fm.mesh.p[:, [b, t]] + model.displacement(x)[:, [b, t]]
+    d = X[:, 1] - X[:, 0]
+    return math.atan2(d[1], d[0])
+
+
+def stress_measures(st: dict) -> dict:
+    """Raw peaks and the converged measure (Pa) from :meth:`SectionModel.stresses`."""
+    vm, w = st["silicone"].ravel(), st["silicone_dx"].ravel()
+    order = np.argsort(vm)
+    cw = np.cumsum(w[order]) / w.sum()
+    q = float(vm[order][np.searchsorted(cw, STRESS_QUANTILE)])
+    return {"max": float(vm.max()), "measure": q, "bottom": float(st["bottom"].max()) if "bottom" in st else 0.0}
+
+
+def _build(case: Case, fm, mullins=None, W_max=None):
+    model = SectionModel(fm.mesh, fm.silicone, fm.bottom, fm.cavity_facets,
+                         fm.grasp_facets if case.grasp_force > 0 else (), case.material, "table1-bottom",
+                         case.bulk_ratio, mullins, W_max)
+    fixed = model.basis().get_dofs(facets=fm.base_facets).all()
+    return model, fixed
+
+
+def _path(case, fm, model, fixed, pressures, progress):
+    g = fm.geometry
+    ratio = 0.0
+    if case.grasp_force > 0:
+        ratio = case.grasp_force / (g.width * case.grasp_length) / pressures[-1]
+    return solver.solve_path(model, fixed, pressures, case.settings(), grasp_ratio=ratio, progress=progress,
+                             scale_h=case.mesh_size, monitor=lambda x: tip_angle(fm, model, x))
+
+
+def run(case: Case, progress: bool = False, keep_fields: bool = True) -> dict:
+    """Run one :class:`Case`; returns ``{"rows", "steps", "mesh", "fields"}`` (see the module docstring).
+
+    ``fields`` (with ``keep_fields``): per pressure, the deformed vertex positions (m)
+    and the element-mean von Mises stress (Pa) for plotting; ``mesh``: triangles,
+    element counts and degrees of freedom.
+    """
+    from tqdm.auto import tqdm
+
+    fm = fmesh.mesh_finger(case.finger_geometry(), case.mesh_size, case.fillet_radius, case.grasp_length)
+    model, fixed = _build(case, fm)
+    total = (case.mullins_preconditioning + case.pressures[-1]) / 1e3
+    bar = tqdm(total=total, desc=f"{case.channel} (kPa)", unit="kPa", disable=not progress, leave=False)
+    W_max = None
+    if case.mullins_preconditioning > 0:
+        pre, pre_steps = _path(case, fm, model, fixed, [case.mullins_preconditioning], bar)
+        W_max = model.stresses(pre[-1])["W"]  # the largest energy: the virgin energy grows along the ramp
+        model, fixed = _build(case, fm, _mullins_default(), W_max)
+    states, steps = _path(case, fm, model, fixed, list(case.pressures), bar)
+    bar.close()
+    theta0 = math.pi / 2
+    angles = np.unwrap([theta0] + [s.value for s in steps])[1:]
+    rows, fields, it_done, k = [], [], 0, 0
+    b = fm.tip_nodes[0]
+    for P, x in zip(case.pressures, states):
+        while k < len(steps) and steps[k].pressure < P:
+            k += 1
+        its = sum(s.iterations for s in steps[: k + 1]) - it_done
+        it_done += its
+        st = model.stresses(x)
+        sm = stress_measures(st)
+        U = model.displacement(x)
+        rows.append({"channel": case.channel, "pressure_kpa": P / 1e3,
+                     "bending_angle_deg": math.degrees(theta0 - angles[k]),
+                     "tip_x_mm": float(U[0, b]) * 1e3, "tip_y_mm": -float(U[1, b]) * 1e3,
+                     "max_von_mises_mpa": sm["max"] / 1e6, "stress_mpa": sm["measure"] / 1e6,
+                     "bottom_von_mises_mpa": sm["bottom"] / 1e6, "newton_iterations": int(its)})
+        if keep_fields:
+            vm = np.zeros(fm.n_elements)
+            vm[fm.silicone] = st["silicone"].mean(axis=1)
+            vm[fm.bottom] = st["bottom"].mean(axis=1)
+            fields.append({"pressure": P, "points": fm.mesh.p + U, "von_mises": vm})
+    mesh = {"triangles": fm.mesh.t, "reference": fm.mesh.p, "n_elements": fm.n_elements,
+            "n_silicone": len(fm.silicone), "dofs": int(model.N), "mesh_size": case.mesh_size}
+    return {"rows": rows, "steps": [(s.pressure, s.iterations) for s in steps], "mesh": mesh, "fields": fields}
+
+
+__all__ = ["PAPER_PRESSURES", "QUICK_MESH", "PRESSURE_LIMIT", "STRESS_QUANTILE", "Case", "run", "tip_angle",
+           "stress_measures"]
