@@ -95,7 +95,8 @@ def _run(args) -> int:
                             stdout=log, stderr=subprocess.STDOUT)
     sys.stdout.write(f"softgrasp explore: serving the grasp explorer at http://{HOST}:{port}/ (Ctrl-C stops it)\n")
     sys.stdout.flush()
-    previous = signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt()))
+    # Ctrl-C (even when started from a shell that ignores SIGINT in the background) and SIGTERM stop it
+    previous = {sig: signal.signal(sig, _interrupt) for sig in (signal.SIGINT, signal.SIGTERM)}
     try:
         proc.wait()
         last = (folder / "voila.log").read_text(errors="replace").strip().splitlines()[-1:] or [""]
@@ -105,10 +106,15 @@ def _run(args) -> int:
         sys.stdout.write("softgrasp explore: stopping\n")
         return 0
     finally:
-        signal.signal(signal.SIGTERM, previous)
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
         stop(proc)
         log.close()
         shutil.rmtree(folder, ignore_errors=True)
+
+
+def _interrupt(signum, frame):
+    raise KeyboardInterrupt
 
 
 def stop(proc: subprocess.Popen, timeout: float = 10.0) -> None:
