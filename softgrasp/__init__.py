@@ -15,7 +15,8 @@ Modules, one idea each:
 - :mod:`softgrasp.eta_force` does a larger eta mean a smaller grasp force?
 - :mod:`softgrasp.ga` the paper's genetic algorithm (Section 2.3.4) on DEAP
 - :mod:`softgrasp.fem` the finite-element finger section: :mod:`softgrasp.fem.mesh`,
-  :mod:`softgrasp.fem.kernels`, :mod:`softgrasp.fem.model`, :mod:`softgrasp.fem.solver`
+  :mod:`softgrasp.fem.kernels`, :mod:`softgrasp.fem.model`, :mod:`softgrasp.fem.solver`,
+  :mod:`softgrasp.fem.study`, :mod:`softgrasp.fem.sweep`
 - :mod:`softgrasp.rig` the test rig, simulated: :mod:`softgrasp.rig.control`,
   :mod:`softgrasp.rig.pneumatics`, :mod:`softgrasp.rig.hand`, :mod:`softgrasp.rig.holding`,
   :mod:`softgrasp.rig.system`, :mod:`softgrasp.rig.protocol`, :mod:`softgrasp.rig.experiments`,
@@ -33,7 +34,7 @@ Modules, one idea each:
 - :mod:`softgrasp.validate` input checks shared by the API, the command line and the widgets
 - :mod:`softgrasp.cli` the ``softgrasp`` command: :mod:`softgrasp.cli.grasp`,
   :mod:`softgrasp.cli.finger`, :mod:`softgrasp.cli.book`, :mod:`softgrasp.cli.explore`,
-  :mod:`softgrasp.cli.rig`
+  :mod:`softgrasp.cli.rig`, :mod:`softgrasp.cli.fem`
 
 SI units inside (m, Pa, N, kg, rad); conversion happens at the edges.
 """
