@@ -5,8 +5,8 @@ sphere (Eq. 16 contacts) in, the numbers a reader wants out, in SI units:
 
 - ``eta`` (Eq. 15, the chosen G variant: ``corrected`` or Eq. (8) as ``printed``),
 - Ferrari-Canny ``epsilon`` (L1 by default; L-infinity on request, with 4 cone facets to stay fast),
-- the minimum grasp force (:func:`softgrasp.grasp.min_grasp_force`: the smallest largest
-  normal force that holds the weight, Eq. 12 with the polyhedral cone of Eq. 14),
+- the minimum grasp force (:func:`softgrasp.force.min_grasp_force`: the smallest largest
+  normal force that holds the weight, Eq. 12, inside the exact Coulomb cones of Eq. 14),
 - the ventilation pressure each finger needs to press with its share of that force
   (:meth:`softgrasp.finger.FingerModel.pressure_for_force`, the finger hanging straight down
   from the palm; ``nan`` where the finger cannot reach it: a contact above the equator, or a
@@ -32,7 +32,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from softgrasp import finger, ga, grasp, validate
+from softgrasp import finger, force, ga, grasp, quality, validate
 
 SHAPES = ("sphere", "cylinder", "cuboid")
 """Object shapes offered; the grasp model of Section 2.3.3 covers the sphere only."""
@@ -156,11 +156,11 @@ def evaluate(settings: Settings, model=None) -> Outcome:
         R = grasp.check_radius(settings.radius)
         out = Outcome(alpha=alpha, beta=beta)
         out.eta = float(grasp.eta(alpha, beta, R, settings.variant))  # Eq. (15)
-        out.epsilon_l1 = grasp.epsilon(alpha, beta, R, settings.mu, norm="l1")
+        out.epsilon_l1 = quality.epsilon(alpha, beta, R, settings.mu, norm="l1")
         if settings.epsilon == "l1+linf":
-            out.epsilon_linf = grasp.epsilon(alpha, beta, R, settings.mu, facets=LINF_FACETS, norm="linf")
-        res = grasp.min_grasp_force(alpha, beta, R, settings.mass, settings.mu)  # Eq. (12)
-    except ValueError as exc:
+            out.epsilon_linf = quality.epsilon(alpha, beta, R, settings.mu, facets=LINF_FACETS, norm="linf")
+        res = force.min_grasp_force(alpha, beta, R, settings.mass, settings.mu)  # Eqs. (12)-(14)
+    except (ValueError, force.SolverError) as exc:
         return Outcome(message=str(exc))
     out.feasible, out.min_force = res.feasible, res.max_normal_force
     if res.feasible:

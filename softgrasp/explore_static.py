@@ -25,7 +25,7 @@ import math
 
 import numpy as np
 
-from softgrasp import explore, grasp, validate
+from softgrasp import explore, force, grasp, validate
 from softgrasp.viz import grasp as draw
 
 RADIUS = 0.054
@@ -34,7 +34,7 @@ ARC_POINTS = 12
 
 #: (start, stop, step) of each gridded axis: tilt and spread in degrees, mu dimensionless.
 RESOLUTION = {
-    False: {"tilt": (0.0, 180.0, 5.0), "spread": (10.0, 120.0, 5.0), "mu": (0.1, 1.0, 0.1)},
+    False: {"tilt": (0.0, 180.0, 5.0), "spread": (10.0, 120.0, 5.0), "mu": (0.05, 1.0, 0.05)},
     True: {"tilt": (0.0, 180.0, 15.0), "spread": (15.0, 120.0, 15.0), "mu": (0.25, 1.0, 0.25)},
 }
 
@@ -73,7 +73,7 @@ def grid(quick: bool = False, progress: bool = False) -> dict:
     res = RESOLUTION[bool(quick)]
     tilts, spreads, mus = (axis(*res[k]) for k in ("tilt", "spread", "mu"))
     eta = np.zeros((tilts.size, spreads.size))
-    force = np.full((tilts.size, spreads.size, mus.size), np.nan)
+    per_kg = np.full((tilts.size, spreads.size, mus.size), np.nan)
     geometry = []
     for i in tqdm(range(tilts.size), desc="static explorer grid", disable=not progress):
         row = []
@@ -81,15 +81,15 @@ def grid(quick: bool = False, progress: bool = False) -> dict:
             a, b = explore.symmetric_layout(FINGERS, math.radians(tilts[i]), math.radians(s))
             eta[i, j] = grasp.eta(a, b, RADIUS)  # Eq. (15)
             for k, mu in enumerate(mus):
-                r = grasp.min_grasp_force(a, b, RADIUS, 1.0, float(mu))  # per kg: Eq. (12) is linear in m g
-                force[i, j, k] = r.max_normal_force if r.feasible else np.nan
+                r = force.min_grasp_force(a, b, RADIUS, 1.0, float(mu))  # per kg: Eq. (12) is linear in m g
+                per_kg[i, j, k] = r.max_normal_force if r.feasible else np.nan
             arcs = draw.fingers_to_contacts(a, b, RADIUS, n=ARC_POINTS)
             row.append({"contacts": _mm(grasp.contact_points(a, b, RADIUS)), "fingers": _mm(arcs)})
         geometry.append(row)
     lines = [finger_line(math.radians(t)) for t in tilts]
     return {"radius_mm": RADIUS * 1e3, "fingers": FINGERS, "resolution": res, "tilt": tilts.tolist(),
             "spread": spreads.tolist(), "mu": mus.tolist(), "eta": eta.tolist(),
-            "force_per_kg": [[[None if math.isnan(v) else round(v, 6) for v in r] for r in p] for p in force],
+            "force_per_kg": [[[None if math.isnan(v) else round(v, 6) for v in r] for r in p] for p in per_kg],
             "finger": lines, "geometry": geometry, "g": grasp.G_EARTH}
 
 

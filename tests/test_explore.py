@@ -9,7 +9,7 @@ import sys
 import numpy as np
 import pytest
 
-from softgrasp import explore, explore_static, grasp
+from softgrasp import explore, explore_static, force, grasp
 from softgrasp.cli import explore as cli_explore
 
 A = 0.054
@@ -37,7 +37,7 @@ def test_moving_the_tilt_slider_gives_the_package_values(ex):
     out = ex.outcome
     assert out.message == ""
     assert out.eta == pytest.approx(float(grasp.eta(a, b, A)), rel=1e-12)
-    assert out.min_force == pytest.approx(grasp.min_grasp_force(a, b, A, 0.2, 0.6).max_normal_force, rel=1e-9)
+    assert out.min_force == pytest.approx(force.min_grasp_force(a, b, A, 0.2, 0.6).max_normal_force, rel=1e-9)
     assert 'id="sg-eta"' in ex.summary.value and f"{out.eta:.6g}" in ex.summary.value
     assert ex.view.value[:8] == b"\x89PNG\r\n\x1a\n"
 
