@@ -127,8 +127,25 @@ SECONDARY_SIDEBAR_JS = (
 )
 
 
+def _redirect_with_icon(app, exception) -> None:
+    """Give the root redirect page that sphinx-external-toc writes (``index.html`` -> the root
+    document) the book's icon: without one, a browser asks the server for ``/favicon.ico`` (a 404)."""
+    if exception is not None or app.builder is None or app.builder.format != "html":
+        return
+    index = Path(app.outdir) / "index.html"
+    icon = app.config.html_favicon
+    if not icon or not index.is_file():
+        return
+    text = index.read_text(encoding="utf-8")
+    if 'http-equiv="Refresh"' in text and 'rel="icon"' not in text:
+        href = f"_static/{Path(icon).name}"
+        index.write_text(f'<!DOCTYPE html>\n<html><head><meta charset="utf-8">{text.strip()}'
+                         f'<link rel="icon" href="{href}"></head><body></body></html>\n', encoding="utf-8")
+
+
 def setup(app):
     app.add_js_file(None, body=SECONDARY_SIDEBAR_JS, priority=2)
+    app.connect("build-finished", _redirect_with_icon, priority=900)
     app.add_directive("sg-ledger", _directive(lambda env: ledger_markdown(ledger(built=env.found_docs))))
     app.add_directive("sg-assumptions", _directive(lambda env: assumptions_markdown()))
     return {"version": "1.0", "parallel_read_safe": True, "parallel_write_safe": True}
