@@ -46,6 +46,7 @@ def build_parser() -> ArgumentParser:
     parser = ArgumentParser(prog="softgrasp", description=__doc__.splitlines()[0])
     from softgrasp.cli import book, explore, finger, grasp  # one import per sub-command module
     from softgrasp.cli import rig
+    from softgrasp.cli import fem
 
     sub = parser.add_subparsers(dest="command", required=True, parser_class=ArgumentParser)
     grasp.register(sub)
@@ -53,6 +54,7 @@ def build_parser() -> ArgumentParser:
     book.register(sub)
     explore.register(sub)
     rig.register(sub)
+    fem.register(sub)
     return parser
 
 

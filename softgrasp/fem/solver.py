@@ -31,20 +31,29 @@ class NewtonSettings:
     """Newton and load-stepping settings (pressures in Pa)."""
 
     rtol: float = 1e-6
-    max_iterations: int = 12
+    max_iterations: int = 16
     first_step: float = 1e3
     max_step: float = 5e3
-    min_step: float = 50.0
+    min_step: float = 100.0
     easy_iterations: int = 6
     line_search: int = 0
 
 
-QUICK = NewtonSettings(rtol=1e-5, first_step=1e3, max_step=10e3)
+QUICK = NewtonSettings(rtol=1e-5, first_step=1e3, max_step=10e3, min_step=200.0)
 """Quick mode: looser tolerance, larger steps."""
 
 
 class Unreachable(ValueError):
-    """A load the solver could not reach (the message names the parameter)."""
+    """A load the solver could not reach (the message names the parameter).
+
+    ``limit``: the last converged pressure (Pa); ``states``, ``steps``: what was reached.
+    """
+
+    @classmethod
+    def at(cls, limit, states, steps, message):
+        exc = cls(message)
+        exc.limit, exc.states, exc.steps = limit, list(states), list(steps)
+        return exc
 
 
 @dataclass
@@ -89,10 +98,14 @@ def newton(model, x, fixed, pressure, grasp_ratio=0.0, settings: NewtonSettings 
         alpha = _line_search(model, y, free, dx, R, pressure, grasp_ratio, settings.line_search)
         step = np.zeros(model.N)
         step[free] = alpha * dx
+        for _ in range(6):  # shorten a step that would invert an element
+            if model.min_volume_ratio(y + step) > 0.0:
+                break
+            step *= 0.5
+        else:
+            return False, it, hist
         S_geo = model.bottom_stress_after(y, step)
         y += step
-        if model.min_volume_ratio(y) <= 0.0:
-            return False, it, hist
     return False, settings.max_iterations, hist
 
 
@@ -195,7 +208,7 @@ def solve_path(model, fixed, pressures, settings: NewtonSettings = NewtonSetting
             else:
                 dP *= 0.5
                 if dP < settings.min_step:
-                    raise Unreachable(f"pressure must be <= {P / 1e3:.4g} kPa for this finger and mesh (Newton "
+                    raise Unreachable.at(P, states, steps,f"pressure must be <= {P / 1e3:.4g} kPa for this finger and mesh (Newton "
                                       f"failed beyond it even with steps of {settings.min_step:g} Pa), "
                                       f"got {target / 1e3:g} kPa")
         states.append(x.copy())

@@ -18,6 +18,8 @@ paper's units):
   percentile): a property of the field, not of one point, so it converges as
   the mesh is refined while a peak at a corner need not.
 - ``newton_iterations``: the Newton iterations spent reaching this pressure from the one before.
+- ``reached``: False for a pressure beyond the last one Newton reached (then the
+  outputs are None, and the result's ``limit_pa`` says where it stopped).
 
 ``quick`` uses a coarse mesh (2 mm) and a looser Newton tolerance. The Mullins
 case (``mullins_preconditioning`` > 0) first ramps the virgin finger to that
@@ -159,10 +161,14 @@ def run(case: Case, progress: bool = False, keep_fields: bool = True) -> dict:
         pre, pre_steps = _path(case, fm, model, fixed, [case.mullins_preconditioning], bar)
         W_max = model.stresses(pre[-1])["W"]  # the largest energy: the virgin energy grows along the ramp
         model, fixed = _build(case, fm, _mullins_default(), W_max)
-    states, steps = _path(case, fm, model, fixed, list(case.pressures), bar)
+    limit = None
+    try:
+        states, steps = _path(case, fm, model, fixed, list(case.pressures), bar)
+    except solver.Unreachable as exc:  # keep what was reached; the rest is reported as not reached
+        states, steps, limit = exc.states, exc.steps, exc.limit
     bar.close()
     theta0 = math.pi / 2
-    angles = np.unwrap([theta0] + [s.value for s in steps])[1:]
+    angles = np.unwrap([theta0] + [s.value for s in steps])[1:] if steps else []
     rows, fields, it_done, k = [], [], 0, 0
     b = fm.tip_nodes[0]
     for P, x in zip(case.pressures, states):
@@ -177,15 +183,20 @@ def run(case: Case, progress: bool = False, keep_fields: bool = True) -> dict:
                      "bending_angle_deg": math.degrees(theta0 - angles[k]),
                      "tip_x_mm": float(U[0, b]) * 1e3, "tip_y_mm": -float(U[1, b]) * 1e3,
                      "max_von_mises_mpa": sm["max"] / 1e6, "stress_mpa": sm["measure"] / 1e6,
-                     "bottom_von_mises_mpa": sm["bottom"] / 1e6, "newton_iterations": int(its)})
+                     "bottom_von_mises_mpa": sm["bottom"] / 1e6, "newton_iterations": int(its), "reached": True})
         if keep_fields:
             vm = np.zeros(fm.n_elements)
             vm[fm.silicone] = st["silicone"].mean(axis=1)
             vm[fm.bottom] = st["bottom"].mean(axis=1)
             fields.append({"pressure": P, "points": fm.mesh.p + U, "von_mises": vm})
+    for P in case.pressures[len(states):]:
+        rows.append({"channel": case.channel, "pressure_kpa": P / 1e3, "reached": False,
+                     **{k: None for k in ("bending_angle_deg", "tip_x_mm", "tip_y_mm", "max_von_mises_mpa",
+                                          "stress_mpa", "bottom_von_mises_mpa", "newton_iterations")}})
     mesh = {"triangles": fm.mesh.t, "reference": fm.mesh.p, "n_elements": fm.n_elements,
             "n_silicone": len(fm.silicone), "dofs": int(model.N), "mesh_size": case.mesh_size}
-    return {"rows": rows, "steps": [(s.pressure, s.iterations) for s in steps], "mesh": mesh, "fields": fields}
+    return {"rows": rows, "steps": [(float(s.pressure), s.iterations) for s in steps], "mesh": mesh,
+            "fields": fields, "limit_pa": limit}
 
 
 __all__ = ["PAPER_PRESSURES", "QUICK_MESH", "PRESSURE_LIMIT", "STRESS_QUANTILE", "Case", "run", "tip_angle",
