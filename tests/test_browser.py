@@ -13,6 +13,7 @@ import http.server
 import json
 import math
 import os
+import re
 import signal
 import socket
 import subprocess
@@ -102,6 +103,11 @@ def test_every_page_loads_with_no_outside_request_and_no_error(site, browser):
     pages = _pages(html)
     assert "notebooks/explore_grasp.html" in pages and "ledger.html" in pages
     for name in pages:
+        text = (html / name).read_text(encoding="utf-8")
+        if 'http-equiv="Refresh"' in text:  # the root redirect: its requests are cut short by the redirect
+            target = re.search(r'url=([^"]+)"', text).group(1)
+            assert (html / target).is_file(), f"{name} redirects to a missing {target}"
+            continue
         page = browser.new_page()
         watch = Watch(page, base)
         page.goto(base + name, wait_until="load")
