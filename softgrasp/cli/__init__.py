@@ -3,8 +3,9 @@
 Each sub-command lives in the module of its idea and registers itself through
 ``register(subparsers)``: :mod:`softgrasp.cli.grasp` (``optimize``, ``quality``),
 :mod:`softgrasp.cli.finger` (``finger``, ``pressure``), :mod:`softgrasp.cli.book`
-(``run-notebooks``), :mod:`softgrasp.cli.explore` (``explore``). A new sub-command
-module adds one import line and one ``register`` line in :func:`build_parser`.
+(``run-notebooks``), :mod:`softgrasp.cli.explore` (``explore``), :mod:`softgrasp.cli.rig`
+(``experiment``), :mod:`softgrasp.cli.fem` (``fem``). A new sub-command module adds one
+import line and one ``register`` line in :func:`build_parser`.
 Units at this edge are the paper's: mm, g, degrees, kPa; everything is converted
 to SI before it reaches the package.
 
@@ -44,7 +45,11 @@ def emit(payload: dict, as_json: bool, lines: list[str]) -> None:
 
 def build_parser() -> ArgumentParser:
     parser = ArgumentParser(prog="softgrasp", description=__doc__.splitlines()[0])
-    from softgrasp.cli import book, explore, finger, grasp  # one import per sub-command module
+    # one import and one register line per sub-command module (imported here: they import this module)
+    from softgrasp.cli import grasp
+    from softgrasp.cli import finger
+    from softgrasp.cli import book
+    from softgrasp.cli import explore
     from softgrasp.cli import rig
     from softgrasp.cli import fem
 
