@@ -53,7 +53,7 @@ html: vendor notebooks
 
 # Any chapter live: open notebooks/<stem>.md from the file browser and run it top to bottom.
 lab: install
-	$(BIN)/jupyter lab notebooks/
+	$(BIN)/jupyter lab $(if $(filter 0,$(shell id -u)),--allow-root) notebooks/
 
 clean:
 	rm -rf book/_build book/notebooks book/_toc.yml $(VENDOR) build

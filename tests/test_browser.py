@@ -25,7 +25,9 @@ from urllib.parse import urlsplit
 
 import pytest
 
-from softgrasp import explore, grasp
+from softgrasp import explore, grasp, runner
+
+ROOT = runner.ROOT
 
 CHROMIUM = os.environ.get("SOFTGRASP_CHROMIUM", "/usr/bin/chromium")
 FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
@@ -273,3 +275,48 @@ def test_voila_explorer_answers_sliders_and_optimises(voila, browser):
           "(browser round trip)")
     watch.assert_clean("the Voila explorer")
     page.close()
+
+
+# --------------------------------------------------------------------------- any chapter live (JupyterLab)
+
+def test_jupyterlab_opens_a_chapter_as_a_notebook(browser, tmp_path):
+    """The set-up (make install) makes JupyterLab open the .md chapters as notebooks (jupytext)."""
+    import psutil
+
+    port = _free_port()
+    cmd = [sys.executable, "-m", "jupyter", "lab", "--no-browser", "--allow-root", f"--port={port}",
+           f"--ServerApp.ip={HOST}", "--IdentityProvider.token=", "--ServerApp.password=",
+           f"--ServerApp.root_dir={ROOT}", f"--LabApp.workspaces_dir={tmp_path}",
+           f"--LabApp.user_settings_dir={tmp_path}"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        for _ in range(300):
+            try:
+                socket.create_connection((HOST, port), timeout=0.2).close()
+                break
+            except OSError:
+                assert proc.poll() is None, "jupyter lab exited"
+                time.sleep(0.1)
+        page = browser.new_page()
+        page.goto(f"http://{HOST}:{port}/lab/workspaces/test/tree/notebooks/fig06_kinematics.md?reset",
+                  wait_until="load")
+        page.wait_for_selector(".jp-NotebookPanel .jp-CodeCell", timeout=60000)  # a notebook, not a text editor
+        assert page.locator(".jp-FileEditor").count() == 0
+        model = page.evaluate(f"fetch('/api/contents/notebooks/fig06_kinematics.md?type=notebook&content=1')"
+                              ".then(r => r.json())")
+        source = (ROOT / "notebooks" / "fig06_kinematics.md").read_text(encoding="utf-8")
+        cells = [c for c in model["content"]["cells"] if c["cell_type"] == "code"]
+        assert len(cells) == source.count("```{code-cell}") and "parameters" in cells[0]["metadata"]["tags"]
+        page.close()
+    finally:
+        family = psutil.Process(proc.pid).children(recursive=True) if proc.poll() is None else []
+        proc.send_signal(signal.SIGINT)
+        proc.send_signal(signal.SIGINT)  # jupyter asks to confirm a first Ctrl-C
+        try:
+            proc.wait(20)
+        except subprocess.TimeoutExpired:
+            proc.terminate()
+            proc.wait(10)
+        _, alive = psutil.wait_procs(family, timeout=10)
+        for p in alive:
+            p.kill()
