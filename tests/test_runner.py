@@ -201,3 +201,11 @@ def test_the_repository_index_ends_with_the_scorecard():
 def test_quick_runs_default_away_from_the_committed_results():
     assert runner.default_results_dir(True) != runner.default_results_dir(False)
     assert runner.default_results_dir(False) == runner.ROOT / "data" / "results"
+
+
+def test_chapters_show_their_claims_with_the_one_claims_table():
+    for name in runner.read_index(runner.NOTEBOOKS_DIR / runner.INDEX_NAME):
+        code = "\n".join(c.source for c in runner.read_source(runner.source_path(runner.NOTEBOOKS_DIR, name)).cells
+                         if c.cell_type == "code")
+        assert '"our value", "verdict"' not in code, f"{name} builds the claims table by hand: use claims_table"
+        assert "softgrasp.report" not in code and "plot_finger" not in code, name
