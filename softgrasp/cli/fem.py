@@ -72,14 +72,15 @@ def write_vtu(result: dict, directory, stem: str) -> list[Path]:
 
 
 def fem_cmd(args) -> int:
-    from softgrasp.fem.sweep import sweep
+    from softgrasp.fem import sweep as fsweep
 
     cases = _cases(args)
     if args.vtu is not None:
         vdir = Path(args.vtu)
         if vdir.exists() and not vdir.is_dir():
             raise ValueError(f"--vtu must be a directory, got {args.vtu!r} (a file)")
-    results = sweep(cases, workers=args.workers, use_cache=not args.no_cache, progress=True)
+    results = fsweep.sweep(cases, workers=args.workers, cache_dir=fsweep.GENERATED, use_cache=not args.no_cache,
+                           progress=True)
     keys = ("channel", "pressure_kpa", "bending_angle_deg", "tip_x_mm", "tip_y_mm", "max_von_mises_mpa",
             "stress_mpa", "newton_iterations")
     rows = [{k: r[k] for k in keys + ("reached",)} for res in results for r in res["rows"]]

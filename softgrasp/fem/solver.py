@@ -39,7 +39,7 @@ class NewtonSettings:
     line_search: int = 0
 
 
-QUICK = NewtonSettings(rtol=1e-5, first_step=1e3, max_step=10e3, min_step=200.0)
+QUICK = NewtonSettings(rtol=1e-5, first_step=1e3, max_step=10e3, min_step=100.0)
 """Quick mode: looser tolerance, larger steps."""
 
 

@@ -29,7 +29,9 @@ ramps the Ogden-Roxburgh-softened finger through the pressures. The grasp case
 last ``grasp_length`` of the grasping (bottom) face, ``grasp_force / (width *
 grasp_length)``, growing with the ventilation pressure to its full value at
 the last pressure (softgrasp's assumption: the paper says only "the equivalent
-force 1 N is applied to the grasping surface").
+force 1 N is applied to the grasping surface"). The blocked case (``blocked``)
+holds the tip face straight in y and reports ``blocked_force_n``, the force on
+that support times the finger's width (plane strain: forces per unit width).
 """
 
 from __future__ import annotations
@@ -78,6 +80,7 @@ class Case:
     grasp_force: float = 0.0
     grasp_length: float = 0.01
     mullins_preconditioning: float = 0.0
+    blocked: bool = False
     geometry: tuple = ()  # (field, value) pairs changed from the default FingerGeometry
 
     def __post_init__(self):
@@ -131,7 +134,17 @@ def _build(case: Case, fm, mullins=None, W_max=None):
                          fm.grasp_facets if case.grasp_force > 0 else (), case.material, "table1-bottom",
                          case.bulk_ratio, mullins, W_max)
     fixed = model.basis().get_dofs(facets=fm.base_facets).all()
+    if case.blocked:  # the tip face held in y (free to slide along the finger): the blocked tip force
+        tip = model.basis().get_dofs(lambda X: X[0] > fm.geometry.length * (1 - 1e-9)).all("u^2")
+        fixed = np.union1d(fixed, tip)
     return model, fixed
+
+
+def blocked_force(fm, model, x) -> float:
+    """Force (N, over the finger's width) with which the tip face pushes on a support holding it straight."""
+    tip = model.basis().get_dofs(lambda X: X[0] > fm.geometry.length * (1 - 1e-9)).all("u^2")
+    R = model.residual(x, tangent=False)[0]  # internal forces only: the reaction at the held dofs
+    return float(-R[tip].sum()) * fm.geometry.width
 
 
 def _path(case, fm, model, fixed, pressures, progress):
@@ -183,7 +196,8 @@ def run(case: Case, progress: bool = False, keep_fields: bool = True) -> dict:
                      "bending_angle_deg": math.degrees(theta0 - angles[k]),
                      "tip_x_mm": float(U[0, b]) * 1e3, "tip_y_mm": -float(U[1, b]) * 1e3,
                      "max_von_mises_mpa": sm["max"] / 1e6, "stress_mpa": sm["measure"] / 1e6,
-                     "bottom_von_mises_mpa": sm["bottom"] / 1e6, "newton_iterations": int(its), "reached": True})
+                     "bottom_von_mises_mpa": sm["bottom"] / 1e6, "newton_iterations": int(its), "reached": True,
+                     "blocked_force_n": blocked_force(fm, model, x) if case.blocked else None})
         if keep_fields:
             vm = np.zeros(fm.n_elements)
             vm[fm.silicone] = st["silicone"].mean(axis=1)
@@ -192,7 +206,8 @@ def run(case: Case, progress: bool = False, keep_fields: bool = True) -> dict:
     for P in case.pressures[len(states):]:
         rows.append({"channel": case.channel, "pressure_kpa": P / 1e3, "reached": False,
                      **{k: None for k in ("bending_angle_deg", "tip_x_mm", "tip_y_mm", "max_von_mises_mpa",
-                                          "stress_mpa", "bottom_von_mises_mpa", "newton_iterations")}})
+                                          "stress_mpa", "bottom_von_mises_mpa", "newton_iterations",
+                                          "blocked_force_n")}})
     mesh = {"triangles": fm.mesh.t, "reference": fm.mesh.p, "n_elements": fm.n_elements,
             "n_silicone": len(fm.silicone), "dofs": int(model.N), "mesh_size": case.mesh_size}
     return {"rows": rows, "steps": [(float(s.pressure), s.iterations) for s in steps], "mesh": mesh,

@@ -1,0 +1,101 @@
+"""The analytical finger against the finite-element finger, a calibrated analytical finger, the force capacity.
+
+- :func:`analytical_rows`: the constant-curvature model of :mod:`softgrasp.finger`
+  on the same geometry and material, at the same pressures (bending angle, tip in
+  the Fig. 14a frame, blocked force).
+- :func:`calibrate`: the analytical finger with **one** correction factor, a
+  factor ``c`` on the silicone's stiffness (``Yeoh.scaled(c)``), fitted by least
+  squares in the bending angle (deg) to finite-element points; returns ``c``, the
+  RMS residual and the calibrated model. One factor is the fewest that can
+  carry the main discrepancy: the analytical section counts the roof and the walls
+  as bending fibres continuous along the finger, while the slots between the
+  chamber units cut them, so the finite-element finger is far softer.
+- :func:`sized_width`: the finger width (the one dimension a designer widens
+  first) at which the analytical finger's largest contact force on a sphere at
+  Table 2's contact reaches a target within the paper's 25-80 kPa; stated as
+  sized to the paper's reported capacity, not measured.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy import optimize
+
+from softgrasp import finger, validate
+from softgrasp import material as mat
+
+
+def analytical_rows(channel: str, pressures, material="paper", **geometry) -> list[dict]:
+    """Rows of the analytical finger (the paper's units) at ``pressures`` (Pa)."""
+    m = finger.finger_model(material, channel, **geometry)
+    P = np.asarray(validate.nonnegative("pressure", pressures), dtype=float)
+    ok = P <= m.max_pressure
+    rows = []
+    for p, good in zip(P, ok):
+        if not good:
+            rows.append({"channel": channel, "pressure_kpa": p / 1e3, "bending_angle_deg": None, "reached": False})
+            continue
+        x, y = m.end_displacement(p)
+        rows.append({"channel": channel, "pressure_kpa": p / 1e3, "reached": True,
+                     "bending_angle_deg": math.degrees(float(m.bending_angle(p))),
+                     "tip_x_mm": float(x) * 1e3, "tip_y_mm": float(y) * 1e3,
+                     "blocked_force_n": float(m.blocked_force(p))})
+    return rows
+
+
+def calibrated_model(factor: float, channel: str = "step", material="paper", **geometry):
+    """The analytical finger with the silicone's stiffness scaled by ``factor`` (> 0)."""
+    f = float(validate.positive("factor", factor))
+    base = mat.as_material(material)
+    return finger.FingerModel(finger.FingerGeometry(channel=channel, **geometry), base.scaled(f))
+
+
+def calibrate(fe_rows, channel: str = "step", material="paper", max_angle_deg: float = 360.0, **geometry) -> dict:
+    """Fit the stiffness factor ``c`` to finite-element rows (reached, below ``max_angle_deg``).
+
+    Returns ``{"factor", "rms_deg", "max_deg", "points"}``: the factor, the RMS and
+    largest residual in the bending angle (deg), and the (P kPa, FE deg, fit deg) triples.
+    """
+    pts = [(r["pressure_kpa"] * 1e3, r["bending_angle_deg"]) for r in fe_rows
+           if r.get("reached", True) and r["bending_angle_deg"] is not None and 0 < r["pressure_kpa"]
+           and r["bending_angle_deg"] <= max_angle_deg]
+    if len(pts) < 1:
+        raise ValueError("fe_rows must hold at least one reached pressure with a bend below max_angle_deg")
+    P, th = np.array(pts).T
+
+    def angles(logc):
+        m = calibrated_model(math.exp(logc), channel, material, **geometry)
+        Pc = np.minimum(P, m.max_pressure)
+        return np.degrees(m.bending_angle(Pc))
+
+    res = optimize.minimize_scalar(lambda lc: float(np.sum((angles(lc) - th) ** 2)), bounds=(-6.0, 2.0),
+                                   method="bounded", options={"xatol": 1e-6})
+    fit = angles(res.x)
+    r = fit - th
+    return {"factor": math.exp(res.x), "rms_deg": float(np.sqrt(np.mean(r**2))), "max_deg": float(np.abs(r).max()),
+            "points": [(p / 1e3, a, b) for p, a, b in zip(P, th, fit)]}
+
+
+def contact_capacity(width: float | None = None, pressure=80e3, radius=0.027, alpha=math.radians(91.65),
+                     material="paper", channel="step") -> float:
+    """Largest contact force (N) of the analytical finger at ``pressure`` on a sphere (Table 2's contact)."""
+    geo = {} if width is None else {"width": float(width)}
+    m = finger.finger_model(material, channel, **geo)
+    P = min(float(pressure), m.max_pressure)
+    return float(m.contact_force(P, radius, alpha))
+
+
+def sized_width(force=2.8, pressure=80e3, radius=0.027, alpha=math.radians(91.65), material="paper") -> float:
+    """Width (m) at which :func:`contact_capacity` reaches ``force`` (N) at ``pressure`` (Pa)."""
+    F = float(validate.positive("force", force))
+    lo, hi = 0.01, 0.2
+    g = lambda w: contact_capacity(w, pressure, radius, alpha, material) - F  # noqa: E731
+    if g(hi) < 0:
+        raise ValueError(f"force must be <= {contact_capacity(hi, pressure, radius, alpha, material):.3g} N for "
+                         f"widths up to {hi * 1e3:g} mm, got {F:g}")
+    return float(optimize.brentq(g, lo, hi, xtol=1e-7))
+
+
+__all__ = ["analytical_rows", "calibrated_model", "calibrate", "contact_capacity", "sized_width"]

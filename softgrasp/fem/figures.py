@@ -1,0 +1,71 @@
+"""Figures of the channel chapter: the finger's section, deformed meshes coloured by stress, curves.
+
+Lengths are drawn in mm and stresses in MPa; every function takes a matplotlib
+``Axes`` and returns it (or what it drew), so that the chapter only arranges them.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from softgrasp.fem import mesh as fmesh
+
+COLOURS = {"step": "tab:blue", "sine": "tab:orange", "ramp": "tab:green"}
+
+
+def profile(ax, geometry, fillet_radius=fmesh.FILLET_RADIUS, title=None):
+    """The finger's longitudinal section (the stand-in for Fig. 1b-c): body, chambers, bottom layer (mm)."""
+    fm = fmesh.mesh_finger(geometry, 2e-3, fillet_radius)
+    body, cavities = fm.polygons
+    ax.fill(*(body.T * 1e3), color="0.85", lw=0.8, ec="0.3")
+    for c in cavities:
+        ax.fill(*(c.T * 1e3), color="white", lw=0.8, ec="0.3")
+    L, tb = geometry.length, geometry.bottom_thickness
+    ax.fill([0, L * 1e3, L * 1e3, 0], [0, 0, tb * 1e3, tb * 1e3], color="k")
+    ax.plot([0, 0], [-2, geometry.height * 1e3 + 2], color="k", lw=3)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("y (mm)")
+    if title:
+        ax.set_title(title)
+    return ax
+
+
+def deformed(ax, result, index=0, vmax=None, cmap="viridis", title=None):
+    """The deformed mesh of ``result["fields"][index]`` coloured by element von Mises stress (MPa)."""
+    f = result["fields"][index]
+    tri = np.asarray(result["mesh"]["triangles"]).T
+    pts = np.asarray(f["points"]) * 1e3
+    vm = np.asarray(f["von_mises"]) / 1e6
+    ns = result["mesh"].get("n_silicone", len(vm))
+    art = ax.tripcolor(pts[0], pts[1], tri[:ns], facecolors=vm[:ns], cmap=cmap, vmin=0.0,
+                       vmax=vmax if vmax is not None else float(np.quantile(vm[:ns], 0.99)), shading="flat")
+    ax.triplot(pts[0], pts[1], tri[ns:], color="k", lw=0.6)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("y (mm)")
+    if title:
+        ax.set_title(title)
+    return art
+
+
+def curves(ax, results, key, ylabel, analytical=None, style="-o"):
+    """``key`` of every reached row against pressure, one line per channel (``analytical``: dashed lines)."""
+    for res in results:
+        rows = [r for r in res["rows"] if r.get("reached", True) and r[key] is not None]
+        if not rows:
+            continue
+        ch = rows[0]["channel"]
+        ax.plot([r["pressure_kpa"] for r in rows], [r[key] for r in rows], style, color=COLOURS[ch], label=ch)
+    for rows in analytical or []:
+        ch = rows[0]["channel"]
+        ok = [r for r in rows if r.get("reached", True)]
+        ax.plot([r["pressure_kpa"] for r in ok], [r[key] for r in ok], "--", color=COLOURS[ch],
+                label=f"{ch} (analytical)")
+    ax.set_xlabel("pressure (kPa)")
+    ax.set_ylabel(ylabel)
+    ax.legend(fontsize=8)
+    return ax
+
+
+__all__ = ["COLOURS", "profile", "deformed", "curves"]
