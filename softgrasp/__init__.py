@@ -16,7 +16,8 @@ Modules, one idea each:
 - :mod:`softgrasp.ga` the paper's genetic algorithm (Section 2.3.4) on DEAP
 - :mod:`softgrasp.fem` the finite-element finger section: :mod:`softgrasp.fem.mesh`,
   :mod:`softgrasp.fem.kernels`, :mod:`softgrasp.fem.model`, :mod:`softgrasp.fem.solver`,
-  :mod:`softgrasp.fem.study`, :mod:`softgrasp.fem.sweep`
+  :mod:`softgrasp.fem.study`, :mod:`softgrasp.fem.sweep`, :mod:`softgrasp.fem.chapter`,
+  :mod:`softgrasp.fem.compare`, :mod:`softgrasp.fem.figures`
 - :mod:`softgrasp.rig` the test rig, simulated: :mod:`softgrasp.rig.control`,
   :mod:`softgrasp.rig.pneumatics`, :mod:`softgrasp.rig.hand`, :mod:`softgrasp.rig.holding`,
   :mod:`softgrasp.rig.system`, :mod:`softgrasp.rig.protocol`, :mod:`softgrasp.rig.experiments`,
