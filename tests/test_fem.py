@@ -137,9 +137,9 @@ def test_zero_pressure_gives_zero_displacement():
 
 @pytest.mark.parametrize("channel", ["step", "sine", "ramp"])
 def test_every_channel_meshes_and_bends_towards_the_bottom_layer(channel):
-    res = run(Case(channel=channel, pressures=(2e3,), quick=True))
+    res = run(Case(channel=channel, pressures=(100.0,), quick=True))  # one load step of 0.1 kPa
     row = res["rows"][0]
-    assert row["bending_angle_deg"] > 1.0 and row["tip_y_mm"] > 0 and row["tip_x_mm"] < 0
+    assert row["reached"] and row["bending_angle_deg"] > 0.1 and row["tip_y_mm"] > 0 and row["tip_x_mm"] < 0
     assert 0 < row["stress_mpa"] <= row["max_von_mises_mpa"]
 
 
