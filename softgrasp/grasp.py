@@ -381,6 +381,18 @@ def eta_upper_bound(n_contacts: int, radius) -> float:
     return float(n ** 1.5 * (2.0 * n * A * A / 3.0) ** 1.5)
 
 
+def eta_equatorial_polygon(n_contacts: int, radius) -> float:
+    """eta (Eq. 15) of ``n`` contacts at the corners of a regular polygon on the equator (m^3).
+
+    The scatter about the centre is ``s1 = s2 = n A^2 / 2``, ``s3 = 0``, so
+    ``eta = sqrt(n^3 s1 s2 (s1 + s2))``; defined for ``n >= 3``.
+    """
+    n = validate.integer("n_contacts", n_contacts, 3, MAX_FINGERS)
+    A = check_radius(radius)
+    s = n * A * A / 2.0  # s1 = s2 = n A^2 / 2, s3 = 0
+    return float(np.sqrt(n ** 3 * s * s * (2 * s)))
+
+
 def eta_optimum(n_contacts: int, radius, hemisphere: bool) -> float:
     """Closed-form maximum of eta (Eq. 15) for ``n`` contacts on a sphere of radius ``A`` (m).
 
@@ -389,23 +401,25 @@ def eta_optimum(n_contacts: int, radius, hemisphere: bool) -> float:
     ``eta* = 8 (8/3)^{3/2} A^3``. Defined for ``n = 4`` and ``6 <= n <= 8``
     (no 2-design of five points exists, so five contacts have no closed form here).
 
-    ``hemisphere=True`` restricts every ``alpha <= pi/2``. The centroid can then
-    reach the centre only with all points on the equator, where ``S_zz = 0`` and
-    ``det J = s1 s2 (s1 + s2)`` with ``s1 + s2 <= n A^2``: the optimum is an
-    equatorial set with isotropic in-plane scatter (the regular polygon; for four
-    contacts the square, ``eta* = 32 A^3``), ``eta* = sqrt(n^3 (n A^2/2)^2 n A^2)``.
-    Defined for ``n >= 3``. That this equatorial set beats every set with points
-    off the equator is checked numerically in the tests (by the GA and by sampling).
+    ``hemisphere=True`` restricts every ``alpha <= pi/2``. For three and four
+    contacts the optimum is the regular polygon on the equator
+    (:func:`eta_equatorial_polygon`; four contacts: the square, ``eta* = 32 A^3``):
+    the centroid can reach the centre only with all points on the equator, where
+    ``S_zz = 0`` and ``det J = s1 s2 (s1 + s2)`` with ``s1 + s2 <= n A^2``. That it
+    beats every set with points off the equator is checked numerically in the
+    tests (by the GA and by sampling). From five contacts on it does not: a
+    contact at the pole with the rest on the equator does better (0.18 % for five,
+    2.3 % for eight, by the GA), and no closed form is known, so ``n >= 5`` is refused.
     """
     n = validate.integer("n_contacts", n_contacts, MIN_FINGERS, MAX_FINGERS)
     A = check_radius(radius)
     if not isinstance(hemisphere, (bool, np.bool_)):
         raise ValueError(f"hemisphere must be True or False, got {_show(hemisphere)}")
     if hemisphere:
-        if n < 3:
-            raise ValueError(f"n_contacts must be >= 3 for the closed-form hemisphere optimum, got {n}")
-        s = n * A * A / 2.0  # s1 = s2 = n A^2 / 2, s3 = 0
-        return float(np.sqrt(n ** 3 * s * s * (2 * s)))
+        if n not in (3, 4):
+            raise ValueError(f"n_contacts must be 3 or 4 for the closed-form hemisphere optimum (from five "
+                             f"contacts on, a contact at the pole beats the equatorial polygon), got {n}")
+        return eta_equatorial_polygon(n, A)
     if n < 4 or n == 5:
         raise ValueError(f"n_contacts must be 4, 6, 7 or 8 for the closed-form optimum (a spherical "
                          f"2-design), got {n}")

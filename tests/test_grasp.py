@@ -116,11 +116,22 @@ def test_closed_forms_defined_where_a_design_exists():
     for n in (2, 3, 5):
         with pytest.raises(ValueError, match="n_contacts must be 4, 6, 7 or 8"):
             grasp.eta_optimum(n, A, hemisphere=False)
-    with pytest.raises(ValueError, match="n_contacts must be >= 3"):
-        grasp.eta_optimum(2, A, hemisphere=True)
-    for n in range(3, 9):  # the regular equatorial polygon reaches the hemisphere optimum
+    for n in (2, 5, 8):
+        with pytest.raises(ValueError, match="n_contacts must be 3 or 4"):
+            grasp.eta_optimum(n, A, hemisphere=True)
+    for n in range(3, 9):  # the closed form of the regular equatorial polygon
         b = 2 * np.pi * np.arange(n) / n
-        assert grasp.eta(np.full(n, np.pi / 2), b, A) == pytest.approx(grasp.eta_optimum(n, A, True), rel=1e-12)
+        assert grasp.eta(np.full(n, np.pi / 2), b, A) == pytest.approx(grasp.eta_equatorial_polygon(n, A), rel=1e-12)
+    assert grasp.eta_optimum(3, A, True) == grasp.eta_equatorial_polygon(3, A)
+
+
+def test_from_five_contacts_a_pole_contact_beats_the_equatorial_polygon():
+    """One contact at the pole, the rest a regular polygon on the equator: more eta for n >= 5, less for 4."""
+    A = 0.054
+    for n, better in ((4, False), (5, True), (8, True)):
+        b = np.r_[0.0, 2 * np.pi * np.arange(n - 1) / (n - 1)]
+        a = np.r_[0.0, np.full(n - 1, np.pi / 2)]
+        assert bool(grasp.eta(a, b, A) > grasp.eta_equatorial_polygon(n, A)) is better
 
 
 def test_equatorial_polygon_beats_sampled_hemisphere_grasps():
