@@ -59,7 +59,7 @@ class SectionModel:
 
     ``mesh``: a skfem MeshTri; ``silicone``, ``bottom``: element indices;
     ``pressure_facets``: facets on which the follower pressure acts; ``load_facets``:
-    facets of the grasp load (a follower contact pressure). ``silicone_material``: a
+    facets of the grasp load (a dead load in +y). ``silicone_material``: a
     :class:`softgrasp.yeoh.Yeoh` (its ``bulk_modulus`` if set, else
     ``bulk_ratio * mu``); ``bottom_material``: a :class:`softgrasp.material.LinearElastic`.
     ``mullins``: a :class:`softgrasp.aging.OgdenRoxburgh` with ``W_max`` (J/m^3, per silicone quadrature point,
@@ -152,8 +152,9 @@ class SectionModel:
     def residual(self, x, pressure=0.0, grasp=0.0, tangent=True, S_geo=None):
         """``(R, K, f_norm)``: residual (N/m), tangent (sparse CSR, or None) and the norm of the external load.
 
-        ``pressure`` (Pa) on the pressure facets and ``grasp`` (Pa, the contact pressure of
-        a grasped object) on the load facets, both follower loads.
+        ``pressure`` (Pa) on the pressure facets, a follower load; ``grasp`` (Pa, the grasped
+        object's reaction) on the load facets, a dead load in +y (a follower load there
+        would turn with the curling tip, a non-conservative load of Beck's kind).
         """
         R = np.zeros(self.N)
         blocks = []
@@ -179,8 +180,11 @@ class SectionModel:
         f2 = 0.0
         if self.fb is not None and pressure != 0.0:
             f2 += self._follower(x, self.fb, self._G["f"], pressure, R, blocks, tangent)
-        if self.lb is not None and grasp != 0.0:
-            f2 += self._follower(x, self.lb, self._G["l"], grasp, R, blocks, tangent)
+        if self.lb is not None and grasp != 0.0:  # a dead load, up (+y) on the grasping face, as a point
+            V = np.stack([self.lb.basis[a][0].value for a in range(self.lb.Nbfun)])  # load in Abaqus
+            fe = _es("aifq,i,fq->af", V, np.array([0.0, grasp]), self.lb.dx)
+            np.add.at(R, self.lb.element_dofs, -fe)
+            f2 += float(np.sum(fe**2))
         if not tangent:
             return R, None, math.sqrt(f2)
         return (*self._scatter(blocks, R), math.sqrt(f2))

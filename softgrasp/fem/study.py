@@ -25,8 +25,9 @@ paper's units):
 case (``mullins_preconditioning`` > 0) first ramps the virgin finger to that
 pressure, keeps the largest virgin energy every quadrature point saw, and then
 ramps the Ogden-Roxburgh-softened finger through the pressures. The grasp case
-(``grasp_force`` > 0) adds the object's reaction as a contact pressure on the
-last ``grasp_length`` of the grasping (bottom) face, ``grasp_force / (width *
+(``grasp_force`` > 0) adds the object's reaction as a uniform dead load in +y
+(away from the bending side, fixed in direction as a point load in Abaqus) on
+the last ``grasp_length`` of the grasping (bottom) face, ``grasp_force / (width *
 grasp_length)``, growing with the ventilation pressure to its full value at
 the last pressure (softgrasp's assumption: the paper says only "the equivalent
 force 1 N is applied to the grasping surface"). The blocked case (``blocked``)
