@@ -164,11 +164,21 @@ def _independent_rows(Geq, w, tol=1e-10):
 
 
 def _solve_lp(Geq, mu, m, cone):
-    """min t: Geq f = w (unit weight), D f_i <= 0 (polyhedral Eq. 14), 0 <= f_in <= t. Returns ``(status, x)``."""
+    """min t: Geq f = w (unit weight), D f_i <= 0 (polyhedral Eq. 14), 0 <= f_in <= t. Returns ``(status, x)``.
+
+    The redundant rows of Eq. (12) are removed first (as for the cone program); should the
+    dual simplex end without a verdict at the 1e-10 tolerances (HiGHS's "unknown" status on
+    a nearly infeasible problem), it is asked again at its default 1e-7 (the vertex is
+    polished afterwards in any case), then by its interior-point method, and last the same
+    LP goes to Clarabel, whose infeasibility certificate decides; only then is a failure
+    reported.
+    """
     n = len(mu)
     nv = 3 * n + 1
-    A_eq = np.hstack([Geq, np.zeros((6, 1))])
-    w = np.array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0])
+    M, v = _independent_rows(Geq, np.array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0]))
+    if M is None:
+        return "PrimalInfeasible", "the weight is outside the range of G"
+    A_eq = np.hstack([M, np.zeros((len(v), 1))])
     A_ub = np.zeros((n * m + n, nv))
     for i in range(n):
         A_ub[i * m:(i + 1) * m, 3 * i:3 * i + 3] = _friction_cone(mu[i], m, cone)  # Eq. (14)
@@ -177,14 +187,40 @@ def _solve_lp(Geq, mu, m, cone):
     bounds = [(None, None), (None, None), (0.0, None)] * n + [(0.0, None)]
     c = np.zeros(nv)
     c[-1] = 1.0
-    res = linprog(c, A_ub=A_ub, b_ub=np.zeros(n * m + n), A_eq=A_eq, b_eq=w, bounds=bounds,
-                  method="highs-ds", options={"primal_feasibility_tolerance": 1e-10,
-                                              "dual_feasibility_tolerance": 1e-10})
+    for method, tol in (("highs-ds", 1e-10), ("highs-ds", 1e-7), ("highs-ipm", 1e-7)):
+        res = linprog(c, A_ub=A_ub, b_ub=np.zeros(n * m + n), A_eq=A_eq, b_eq=v, bounds=bounds,
+                      method=method, options={"primal_feasibility_tolerance": tol,
+                                              "dual_feasibility_tolerance": tol})
+        if res.status in (0, 2):
+            break
+    if res.status not in (0, 2):  # HiGHS gave no verdict: Clarabel decides with a certificate
+        status, x = _solve_lp_clarabel(c, A_ub, A_eq, v, n)
+        if status == "PrimalInfeasible":
+            return status, "infeasible (Clarabel's certificate)"
+        if status != "Solved":
+            raise SolverError(f"HiGHS (linear program, {cone} cone, {m} facets) failed: {res.message}; "
+                              f"Clarabel: {status}")
+        return "Solved", _refine(x, A_eq, v, A_ub, bounds)
     if res.status == 2:
         return "PrimalInfeasible", res.message
-    if res.status != 0:
-        raise SolverError(f"HiGHS (linear program, {cone} cone, {m} facets) failed: {res.message}")
-    return "Solved", _refine(res.x, A_eq, w, A_ub, bounds)
+    return "Solved", _refine(res.x, A_eq, v, A_ub, bounds)
+
+
+def _solve_lp_clarabel(c, A_ub, A_eq, b_eq, n):
+    """The same LP with Clarabel: equalities in a zero cone, ``A_ub x <= 0`` and the sign bounds
+    (``f_in >= 0``, ``t >= 0``) in a nonnegative cone. Returns ``(status, x)``."""
+    nv = len(c)
+    sign = np.zeros((n + 1, nv))
+    sign[np.arange(n), 3 * np.arange(n) + 2] = -1.0
+    sign[n, -1] = -1.0
+    A = np.vstack([A_eq, A_ub, sign])
+    b = np.concatenate([b_eq, np.zeros(len(A_ub) + n + 1)])
+    cones = [clarabel.ZeroConeT(len(b_eq)), clarabel.NonnegativeConeT(len(A_ub) + n + 1)]
+    settings = clarabel.DefaultSettings()
+    settings.verbose = False
+    solver = clarabel.DefaultSolver(sparse.csc_matrix((nv, nv)), c, sparse.csc_matrix(A), b, cones, settings)
+    sol = solver.solve()
+    return str(sol.status), np.asarray(sol.x)
 
 
 def _refine(x, A_eq, b_eq, A_ub, bounds, tol=1e-7):

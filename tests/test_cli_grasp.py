@@ -143,3 +143,15 @@ def test_console_script_runs():
     bad = subprocess.run([sys.executable, "-m", "softgrasp", "optimize", "--fingers", "9"],
                          capture_output=True, text=True)
     assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "--fingers" in bad.stderr
+
+
+def test_a_nearly_infeasible_lp_is_decided_not_reported_as_a_solver_failure(capsys):
+    """Contacts crowded near the top pole: HiGHS's dual simplex ends 'unknown' at 1e-10; the
+    fallbacks (default tolerance, interior point, Clarabel's certificate) decide it is infeasible."""
+    from softgrasp.cli import main
+
+    code = main(["optimize", "--generations", "0", "--population", "4", "--objective", "force", "--cone",
+                 "inner", "--config", "best", "--alpha-range", "0.0", "1.0", "--mass-g", "1.0", "--radius-mm",
+                 "54", "--fingers", "4", "--beta-range", "0", "360", "--seed", "0", "--mu", "0.5"])
+    assert code == 0
+    assert "infeasible" in capsys.readouterr().out
