@@ -8,17 +8,8 @@ import sys
 import numpy as np
 import pytest
 
-from softgrasp.cli import main
+from cli_run import run
 from softgrasp.finger import finger_model
-
-
-def run(capsys, *argv):
-    try:
-        code = main(list(argv))
-    except SystemExit as exc:
-        code = exc.code
-    out = capsys.readouterr()
-    return code, out.out, out.err
 
 
 def test_finger_json_rows_match_the_api(capsys):

@@ -4,18 +4,9 @@ import json
 
 import pytest
 
-from softgrasp.cli import main
+from cli_run import run
 from softgrasp.rig import experiments
 from softgrasp.rig.protocol import Protocol
-
-
-def run(capsys, *argv):
-    try:
-        code = main(list(argv))
-    except SystemExit as exc:
-        code = exc.code
-    out = capsys.readouterr()
-    return code, out.out, out.err
 
 
 def test_json_table_matches_the_api(capsys):
