@@ -209,3 +209,18 @@ def test_chapters_show_their_claims_with_the_one_claims_table():
                          if c.cell_type == "code")
         assert '"our value", "verdict"' not in code, f"{name} builds the claims table by hand: use claims_table"
         assert "softgrasp.report" not in code and "plot_finger" not in code, name
+
+
+CODE_LINE_MAX = 100
+"""Longest code line a chapter may show: the book prints code cells without wrapping."""
+
+
+def test_chapter_code_lines_fit_the_page():
+    too_long = []
+    for name in runner.read_index(runner.NOTEBOOKS_DIR / runner.INDEX_NAME):
+        cells = runner.read_source(runner.source_path(runner.NOTEBOOKS_DIR, name)).cells
+        code = [c for c in cells if c.cell_type == "code"]
+        too_long += [f"{name}, code cell {i + 1}: {len(line)} characters: {line.strip()[:40]}..."
+                     for i, c in enumerate(code) for line in c.source.splitlines()
+                     if len(line) > CODE_LINE_MAX]
+    assert not too_long, "\n".join(too_long)
