@@ -46,3 +46,26 @@ def test_bad_input_exits_2_naming_the_flag(capsys, argv, flag):
     assert code == 2
     assert flag in err and len(err.strip().splitlines()) == 1
     assert out == ""
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--finger", "calibrated"], "--stiffness-factor must be given with --finger calibrated"),
+    (["--stiffness-factor", "0.1"], "--stiffness-factor must be given with --finger calibrated, and only with it"),
+    (["--finger", "calibrated", "--stiffness-factor", "0"], "--stiffness-factor must be > 0, got 0"),
+    (["--finger", "calibrated", "--stiffness-factor", "11"], "--stiffness-factor must be in [0, 10], got 11"),
+])
+def test_the_calibrated_finger_needs_its_factor(capsys, argv, message):
+    code, _, err = run(capsys, "experiment", "--shape", "sphere", "--masses-g", "50", "--trials", "1",
+                       "--seed", "1", "--workers", "0", *argv)
+    assert code == 2 and message in err and len(err.strip().splitlines()) == 1
+
+
+def test_a_finger_that_curls_past_the_sphere_still_finds_its_first_touch():
+    """The calibrated (soft) finger curls through a full turn at its limit and loops back clear of
+    the sphere; the contact search scans the bends, so it still touches (and holds 50 g)."""
+    import numpy as np
+
+    f = experiments.make_finger("calibrated", stiffness_factor=0.082)
+    setup = experiments.sphere_setup(f)
+    res = experiments.run(setup, np.array([0.05]), 2, 1, ("optimal",), None, False)
+    assert all(p is not None for p in res["optimal"][0])

@@ -48,15 +48,31 @@ within 100 kPa, enough for the paper's 600 g at mu = 0.5 near the paper's top pr
 80 kPa. The default finger (20 x 18 mm) reaches about 0.84 N there and holds only up to about
 150 g."""
 
-FINGERS = ("default", "sized")
-"""Finger choices of the experiments: softgrasp's default finger, or the sized one above."""
+FINGERS = ("default", "sized", "calibrated")
+"""Finger choices of the experiments: softgrasp's default finger, the sized one above, or the
+default finger calibrated to the finite-element finger (:func:`softgrasp.fem.compare.calibrate`)."""
 
 
-def make_finger(name: str = "default", material="paper"):
-    """A :class:`softgrasp.finger.FingerModel` by name (:data:`FINGERS`)."""
+def make_finger(name: str = "default", material="paper", stiffness_factor: float | None = None):
+    """A :class:`softgrasp.finger.FingerModel` by name (:data:`FINGERS`).
+
+    ``calibrated`` is the default geometry with the silicone's stiffness times
+    ``stiffness_factor`` (> 0): the one-factor fit of the analytical finger to the
+    finite-element finger, which the channel chapter computes
+    (:func:`softgrasp.fem.compare.calibrate`); the factor is required for it and refused
+    for the other fingers.
+    """
     from softgrasp import finger as finger_mod
 
     validate.choice("finger", name, FINGERS)
+    if name == "calibrated":
+        if stiffness_factor is None:
+            raise ValueError("stiffness_factor must be given (> 0) for the calibrated finger")
+        from softgrasp.fem import compare
+
+        return compare.calibrated_model(stiffness_factor, "step", material)
+    if stiffness_factor is not None:
+        raise ValueError(f"stiffness_factor applies to the calibrated finger only, got it for {name!r}")
     return finger_mod.finger_model(material, **(SIZED_GEOMETRY if name == "sized" else {}))
 
 

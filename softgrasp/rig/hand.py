@@ -14,8 +14,10 @@ distance functions) sits at a :class:`Pose`: its centre in the hand frame and it
 about the vertical. The cylinder and the cuboid stand upright.
 
 **Contact** (softgrasp model). As the pressure rises the finger bends freely until the
-first point of its arc touches the object, at bend ``theta_c`` (found by bisection on the
-arc's smallest signed distance; the arc is sampled at ``n_arc`` points). The touch
+first point of its arc touches the object, at bend ``theta_c`` (found by a scan of the bend
+range, since a finger that curls far enough can pass the object and loop back clear of it,
+then bisection on the first bracket of the arc's smallest signed distance; the arc is
+sampled at ``n_arc`` points). The touch
 pressure is the finger model's pressure for that bend, ``P_t = pressure_for_angle(theta_c)``.
 Above it the object blocks the finger at ``theta_c``; the excess pressure moment about the
 base, ``(P - P_t) m_p``, is carried by the normal force ``N`` on the object at the contact
@@ -208,7 +210,8 @@ class Hand:
     """A palm with fingers at ``mount_radius`` (m) and ``mount_azimuths`` (rad), tilted out by ``mount_angle`` (rad).
 
     ``finger`` is a :class:`softgrasp.finger.FingerModel` (any finger: analytical,
-    softened, damaged, calibrated); ``n_arc`` the arc's samples for the contact search.
+    softened, damaged, calibrated); ``n_arc`` the arc's samples for the contact search,
+    ``n_scan`` the bends scanned for the first touch before the bisection.
     """
 
     finger: object
@@ -216,12 +219,14 @@ class Hand:
     mount_azimuths: tuple
     mount_angle: float = 0.0
     n_arc: int = 97
+    n_scan: int = 24
 
     def __post_init__(self):
         validate.positive("mount_radius", self.mount_radius)
         validate.finite("mount_azimuths", self.mount_azimuths)
         validate.in_range("mount_angle", self.mount_angle, -0.5 * math.pi, 0.5 * math.pi, "rad")
         validate.integer("n_arc", self.n_arc, 3)
+        validate.integer("n_scan", self.n_scan, 1)
         object.__setattr__(self, "mount_azimuths", tuple(float(a) for a in self.mount_azimuths))
 
     @property
@@ -262,8 +267,13 @@ class Hand:
             return obj.sdf(pose.to_object(self.arc(theta, s))).min(-1)
 
         collides = bool(np.any(gap(np.zeros(nf)) <= 0.0))
-        touched = gap(np.full(nf, tmax)) <= 0.0
-        lo, hi = np.zeros(nf), np.full(nf, tmax)
+        # the first bend that reaches the object: scan the bend range (a finger that curls far
+        # enough can pass the object and loop back clear of it), then bisect the first bracket
+        grid = np.linspace(0.0, tmax, self.n_scan + 1)
+        hits = np.array([gap(np.full(nf, t)) <= 0.0 for t in grid[1:]])  # (n_scan, nf)
+        touched = hits.any(0)
+        first = np.where(touched, hits.argmax(0), self.n_scan - 1)
+        lo, hi = grid[first], grid[first + 1]
         for _ in range(iterations):  # bisection on the first bend that reaches the object
             mid = 0.5 * (lo + hi)
             hit = gap(mid) <= 0.0

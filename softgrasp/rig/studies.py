@@ -29,11 +29,13 @@ from softgrasp.rig.protocol import Protocol
 from softgrasp.rig.system import Rig
 
 
-def variants(protocol: Protocol | None = None) -> dict:
+def variants(protocol: Protocol | None = None, stiffness_factor: float | None = None) -> dict:
     """The sensitivity study's variants: ``{name: {"protocol", "finger", "mount_angle", "positions"}}`` changes.
 
     Each variant changes one thing from ``protocol`` (default :class:`Protocol`) and the
-    default setup (the finger is given to :func:`sensitivity`).
+    default setup (the finger is given to :func:`sensitivity`). With ``stiffness_factor``
+    (the finite-element calibration of the channel chapter) the calibrated analytical
+    finger is a variant too.
     """
     p = protocol or Protocol()
     rp = p.random_pose
@@ -52,23 +54,25 @@ def variants(protocol: Protocol | None = None) -> dict:
     out["sensor noise 1 kPa"] = {"protocol": p.with_(sensor=Sensor(noise=1e3))}
     out["mount angle 10 deg"] = {"mount_angle": math.radians(10.0)}
     out["default (weak) finger"] = {"finger": "default"}
+    if stiffness_factor is not None:
+        out["finite-element-calibrated finger"] = {"finger": "calibrated", "stiffness_factor": stiffness_factor}
     return out
 
 
 def sensitivity(finger, masses, trials: int, seed: int, protocol: Protocol | None = None, pool=None,
-                which=None, progress: bool = False) -> list[dict]:
+                which=None, progress: bool = False, stiffness_factor: float | None = None) -> list[dict]:
     """Fig. 15b's mean reduction under every variant of :func:`variants` (or the names in ``which``).
 
     Rows: ``variant``, ``mean_reduction_pct`` (``None`` when no mass held at both positions),
     ``masses_compared``, ``held_optimal`` and ``held_random`` (held fractions over all masses
     and trials), and the Fig. 15b ``rows``.
     """
-    table = variants(protocol)
+    table = variants(protocol, stiffness_factor)
     names = list(table) if which is None else [validate.choice("variant", w, tuple(table)) for w in which]
     out = []
     for name in names:
         v = table[name]
-        f = exp.make_finger(v["finger"]) if "finger" in v else finger
+        f = exp.make_finger(v["finger"], stiffness_factor=v.get("stiffness_factor")) if "finger" in v else finger
         setup = exp.sphere_setup(f, v.get("protocol", protocol), mount_angle=v.get("mount_angle", exp.MOUNT_ANGLE))
         positions = v.get("positions", ("optimal", "random"))
         res = exp.run(setup, masses, trials, seed, positions, pool, progress)
