@@ -232,15 +232,18 @@ def _on_build_finished(app, exception) -> None:
 
 #: Where the ipywidgets embed manager fetches its icon fonts: its vendored folder. The manager
 #: takes its asset path from its RequireJS module's URL, which without a ``paths`` entry is
-#: ``<page folder>/@jupyter-widgets/html-manager/dist/`` (404s). RequireJS reads a global
-#: ``require`` object defined before it loads as its configuration; this script (first on every
-#: page) defines one, and the later asset-path hook too.
+#: ``<page folder>/@jupyter-widgets/html-manager/dist/`` (404s); its icon fonts (a finished
+#: progress bar's tick, say) are asked for as ``<page folder>/@jupyter-widgets/<hash>.woff2``.
+#: RequireJS reads a global ``require`` object defined before it loads as its configuration;
+#: this script (first on every page) defines one that maps both names to the vendored
+#: ``dist`` folder, and the later asset-path hook too.
 WIDGETS_ASSETS_JS = (
     "(function () { var dist = new URL((document.documentElement.dataset.content_root || '') + "
     "'_static/vendor/html-manager/dist/', window.location.href).href;"
     " window.__jupyter_widgets_assets_path__ = dist;"
     " if (typeof window.require === 'undefined') {"
-    " window.require = {paths: {'@jupyter-widgets/html-manager/dist': dist.slice(0, -1)}}; } })();"
+    " window.require = {paths: {'@jupyter-widgets/html-manager/dist': dist.slice(0, -1),"
+    " '@jupyter-widgets': dist.slice(0, -1)}}; } })();"
 )
 
 
