@@ -17,11 +17,11 @@ Modules, one idea each:
 - :mod:`softgrasp.fem` the finite-element finger section: :mod:`softgrasp.fem.mesh`,
   :mod:`softgrasp.fem.kernels`, :mod:`softgrasp.fem.model`, :mod:`softgrasp.fem.solver`,
   :mod:`softgrasp.fem.study`, :mod:`softgrasp.fem.sweep`, :mod:`softgrasp.fem.chapter`,
-  :mod:`softgrasp.fem.compare`, :mod:`softgrasp.fem.figures`
+  :mod:`softgrasp.fem.compare`
 - :mod:`softgrasp.rig` the test rig, simulated: :mod:`softgrasp.rig.control`,
   :mod:`softgrasp.rig.pneumatics`, :mod:`softgrasp.rig.hand`, :mod:`softgrasp.rig.holding`,
   :mod:`softgrasp.rig.system`, :mod:`softgrasp.rig.protocol`, :mod:`softgrasp.rig.experiments`,
-  :mod:`softgrasp.rig.studies`, :mod:`softgrasp.rig.executor`, :mod:`softgrasp.rig.plot`
+  :mod:`softgrasp.rig.studies`, :mod:`softgrasp.rig.executor`
 - :mod:`softgrasp.explore` the grasp explorer; :mod:`softgrasp.explore_widgets` its controls
   (ipywidgets); :mod:`softgrasp.explore_static` its precomputed version for the book
 - :mod:`softgrasp.paper` the paper's published numbers (``data/paper``)
@@ -31,7 +31,8 @@ Modules, one idea each:
 - :mod:`softgrasp.runner` executes the chapters with papermill, in book order
 - :mod:`softgrasp.scorecard` every claim of the paper beside what the chapters found
 - :mod:`softgrasp.viz` the presentation layer: :mod:`softgrasp.viz.grasp`,
-  :mod:`softgrasp.viz.finger`, :mod:`softgrasp.viz.tables`, :mod:`softgrasp.viz.axes`
+  :mod:`softgrasp.viz.finger`, :mod:`softgrasp.viz.fem`, :mod:`softgrasp.viz.rig`,
+  :mod:`softgrasp.viz.tables`, :mod:`softgrasp.viz.axes`
 - :mod:`softgrasp.validate` input checks shared by the API, the command line and the widgets
 - :mod:`softgrasp.cli` the ``softgrasp`` command: :mod:`softgrasp.cli.grasp`,
   :mod:`softgrasp.cli.finger`, :mod:`softgrasp.cli.book`, :mod:`softgrasp.cli.explore`,

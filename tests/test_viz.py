@@ -183,7 +183,7 @@ def test_stress_stretch_one_curve_per_mode_in_the_unit():
     assert ax.lines[0].get_ydata()[0] == pytest.approx(0.0, abs=1e-12)  # unstressed at lambda = 1
 
 
-@pytest.mark.parametrize("module", [viz.grasp, viz.finger])
+@pytest.mark.parametrize("module", [viz.grasp, viz.finger, viz.fem, viz.rig])
 def test_every_drawing_function_follows_the_ax_convention(module):
     """``ax`` is a keyword defaulting to ``None`` after the data (the convention of softgrasp.viz)."""
     import inspect
@@ -195,3 +195,58 @@ def test_every_drawing_function_follows_the_ax_convention(module):
         params = inspect.signature(getattr(module, name)).parameters
         assert "ax" in params and params["ax"].default is None, name
         assert list(params).index("ax") > 0, name  # the data come first
+
+
+def test_fem_profile_draws_the_body_every_chamber_and_the_bottom_layer():
+    from softgrasp.geometry import FingerGeometry
+
+    g = FingerGeometry()
+    ax = viz.fem.profile(g, title="step")
+    assert len(ax.patches) == 1 + g.n_chambers + 1  # body, the chambers, the bottom layer
+    assert ax.get_xlabel() == "x (mm)" and ax.get_title() == "step"
+    x0, x1 = ax.get_xlim()
+    assert x0 <= 0.0 and x1 >= g.length * 1e3  # drawn in mm
+
+
+def test_fem_curves_one_line_per_channel_only_reached_rows():
+    rows = [{"channel": "step", "pressure_kpa": p, "reached": p < 60, "stress_mpa": 0.01 * p}
+            for p in (25, 45, 65)]
+    ax = viz.fem.curves([{"rows": rows}], "stress_mpa", "stress (MPa)")
+    (line,) = ax.lines
+    assert line.get_label() == "step"
+    np.testing.assert_allclose(line.get_xdata(), [25, 45])  # the unreached 65 kPa is not drawn
+    assert ax.get_ylabel() == "stress (MPa)"
+
+
+def test_fem_deformed_colours_the_silicone_and_outlines_the_layer():
+    result = {"mesh": {"triangles": [[0, 1], [1, 3], [2, 2]], "n_silicone": 1},
+              "fields": [{"points": [[0.0, 1e-3, 0.0, 1e-3], [0.0, 0.0, 1e-3, 1e-3]],
+                          "von_mises": [2e5, 5e6]}]}
+    ax = viz.fem.deformed(result, vmax=1.0)
+    coloured = ax.collections[0]
+    np.testing.assert_allclose(coloured.get_array(), [0.2])  # MPa, silicone only
+    assert ax.lines  # the bottom layer's outline
+
+
+def test_rig_fig15b_and_sensitivity_draw_the_simulated_numbers():
+    table = {"rows": [{"mass_g": m, "optimal_mean_kpa": 10.0 + m / 10, "optimal_sd_kpa": 1.0,
+                       "random_mean_kpa": 12.0 + m / 10, "random_sd_kpa": 2.0} for m in (100, 200)],
+             "mean_reduction_pct": 10.0}
+    ax = viz.rig.fig15b(table, paper_reduction=13.05)
+    assert ax.get_xlabel() and ax.get_ylabel()
+    assert len(ax.containers) >= 2  # optimal and random error bars
+    rows = [{"variant": "baseline", "mean_reduction_pct": 14.0}, {"variant": "mu = 0.3",
+                                                                  "mean_reduction_pct": None}]
+    ax = viz.rig.sensitivity_bars(rows, paper=13.05)
+    assert len(ax.patches) == 2 and sorted(t.get_text() for t in ax.get_yticklabels()) == ["baseline", "mu = 0.3"]
+
+
+def test_rig_block_diagram_names_every_component():
+    from softgrasp.finger import finger_model
+    from softgrasp.rig.system import Rig
+
+    structure = Rig(finger_model()).structure()
+    ax = viz.rig.block_diagram(structure)
+    texts = " ".join(" ".join(t.get_text().split()) for t in ax.texts)
+    for _name, _group, what in structure["nodes"]:
+        assert " ".join(what.split()) in texts  # every component of the simulator, by what it is

@@ -1,7 +1,9 @@
-"""Figures of the channel chapter: the finger's section, deformed meshes coloured by stress, curves.
+"""Drawings of the finite-element channel chapter: the finger's section, deformed meshes coloured
+by stress, curves over pressure (the ax convention of :mod:`softgrasp.viz`).
 
-Lengths are drawn in mm and stresses in MPa; every function takes a matplotlib
-``Axes`` and returns it (or what it drew), so that the chapter only arranges them.
+Every function takes the data first and the matplotlib axes as ``ax`` (``None``: a new
+figure) and returns the axes it drew on; :func:`deformed`'s stress colouring is the axes'
+first collection (``ax.collections[0]``, for a colour bar). Lengths in mm, stresses in MPa.
 """
 
 from __future__ import annotations
@@ -9,12 +11,14 @@ from __future__ import annotations
 import numpy as np
 
 from softgrasp.fem import mesh as fmesh
+from softgrasp.viz.axes import axes
 
 COLOURS = {"step": "tab:blue", "sine": "tab:orange", "ramp": "tab:green"}
 
 
-def profile(ax, geometry, fillet_radius=fmesh.FILLET_RADIUS, title=None):
+def profile(geometry, fillet_radius=fmesh.FILLET_RADIUS, title=None, ax=None):
     """The finger's longitudinal section (the stand-in for Fig. 1b-c): body, chambers, bottom layer (mm)."""
+    ax = axes(ax, figsize=(10, 2.5))
     fm = fmesh.mesh_finger(geometry, 2e-3, fillet_radius)
     body, cavities = fm.polygons
     ax.fill(*(body.T * 1e3), color="0.85", lw=0.8, ec="0.3")
@@ -31,14 +35,15 @@ def profile(ax, geometry, fillet_radius=fmesh.FILLET_RADIUS, title=None):
     return ax
 
 
-def deformed(ax, result, index=0, vmax=None, cmap="viridis", title=None):
+def deformed(result, index=0, vmax=None, cmap="viridis", title=None, ax=None):
     """The deformed mesh of ``result["fields"][index]`` coloured by element von Mises stress (MPa)."""
+    ax = axes(ax, figsize=(10, 4))
     f = result["fields"][index]
     tri = np.asarray(result["mesh"]["triangles"]).T
     pts = np.asarray(f["points"]) * 1e3
     vm = np.asarray(f["von_mises"]) / 1e6
     ns = result["mesh"].get("n_silicone", len(vm))
-    art = ax.tripcolor(pts[0], pts[1], tri[:ns], facecolors=vm[:ns], cmap=cmap, vmin=0.0,
+    ax.tripcolor(pts[0], pts[1], tri[:ns], facecolors=vm[:ns], cmap=cmap, vmin=0.0,
                        vmax=vmax if vmax is not None else float(np.quantile(vm[:ns], 0.99)), shading="flat")
     ax.triplot(pts[0], pts[1], tri[ns:], color="k", lw=0.6)
     ax.set_aspect("equal")
@@ -46,11 +51,12 @@ def deformed(ax, result, index=0, vmax=None, cmap="viridis", title=None):
     ax.set_ylabel("y (mm)")
     if title:
         ax.set_title(title)
-    return art
+    return ax
 
 
-def curves(ax, results, key, ylabel, analytical=None, style="-o"):
+def curves(results, key, ylabel, analytical=None, style="-o", ax=None):
     """``key`` of every reached row against pressure, one line per channel (``analytical``: dashed lines)."""
+    ax = axes(ax)
     for res in results:
         rows = [r for r in res["rows"] if r.get("reached", True) and r[key] is not None]
         if not rows:
