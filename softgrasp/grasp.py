@@ -12,15 +12,13 @@ cross-product matrix (Eq. 8, both the printed and the corrected form), the
 grasp matrix (Eqs. 7, 17), the stability coefficient
 ``eta = sqrt(det(G G^T))`` (Eq. 15) and the contact frames (Eq. 13). The
 friction cones and the minimum grasp force live in :mod:`softgrasp.force`, the
-quality metrics in :mod:`softgrasp.quality`; their public names stay
-importable from here (``grasp.min_grasp_force``, ``grasp.quality``, ...).
+quality metrics in :mod:`softgrasp.quality`.
 
 Public functions check their inputs once; the private kernels take checked arrays.
 """
 
 from __future__ import annotations
 
-import importlib
 import os
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -445,17 +443,3 @@ def _contact_frames(alpha, beta):
     n = -_unit_vectors(alpha, beta)
     return np.stack([t1, t2, n], axis=-1)
 
-
-# ----------------------------------------------- names that moved to force.py and quality.py
-
-_MOVED = {"force": ("MinForce", "SolverError", "min_grasp_force", "min_normal_force", "hold_socp",
-                    "friction_cone"),
-          "quality": ("primitive_wrenches", "epsilon", "singular_values", "quality", "cone_edges")}
-
-
-def __getattr__(name):
-    """``grasp.min_grasp_force``, ``grasp.quality``, ...: the force and quality names, imported on first use."""
-    for module, names in _MOVED.items():
-        if name in names:
-            return getattr(importlib.import_module(f"softgrasp.{module}"), name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -15,10 +15,8 @@ PACKAGE = Path(__file__).resolve().parents[1] / "softgrasp"
 MAX_CLASS_LINES = 200
 MAX_MODULE_LINES = 450
 
-SIZE_CHECKED = (
-    "aging.py", "cli/finger.py", "contact.py", "finger.py", "geometry.py", "material.py", "validate.py", "yeoh.py",
-)
-"""Modules held to the size limits (paths under softgrasp/). The lead extends this list as modules are reworked."""
+SIZE_CHECKED = tuple(sorted(p.relative_to(PACKAGE).as_posix() for p in PACKAGE.rglob("*.py")))
+"""Every module of the package is held to the size limits (paths under softgrasp/)."""
 
 PRIVATE_ACCESS_EXCEPTIONS = {}
 """Modules allowed to use other modules' underscore names for now (path: why); empty is the goal."""

@@ -7,7 +7,7 @@ import sys
 import numpy as np
 import pytest
 
-from softgrasp import grasp
+from softgrasp import force, grasp
 from softgrasp.cli import main
 
 TABLE2 = ["--alpha", "91.65", "91.65", "91.65", "91.65", "--beta", "47.34", "136.82", "227.09", "318.71"]
@@ -55,7 +55,7 @@ def test_quality_cone_flag(capsys, cone):
     code, out, _ = run(capsys, "quality", *TABLE2, "--mass-g", "300", "--cone", cone, "--facets", "64", "--json")
     doc = json.loads(out)
     assert code == 0 and doc["cone"] == cone and doc["facets"] == 64
-    exact = grasp.min_grasp_force(np.deg2rad([91.65] * 4), np.deg2rad([47.34, 136.82, 227.09, 318.71]), 0.054,
+    exact = force.min_grasp_force(np.deg2rad([91.65] * 4), np.deg2rad([47.34, 136.82, 227.09, 318.71]), 0.054,
                                   0.3, 0.5).max_normal_force
     assert doc["min_normal_force_n"] == pytest.approx(exact, rel=0.01)  # 64 facets: within 1 %
 

@@ -174,11 +174,6 @@ def test_friction_cones_bracket_the_circle():
     assert np.all(edges @ force.friction_cone(0.5, 8, "inner").T <= 1e-12)  # edges are on the inner cone
 
 
-def test_moved_names_stay_importable_from_grasp():
-    assert grasp.min_grasp_force is force.min_grasp_force and grasp.quality is quality.quality
-    assert grasp.epsilon is quality.epsilon and grasp.friction_cone is force.friction_cone
-
-
 def minkowski_linf(a, b, mu, m):
     """Reference L-infinity epsilon: the hull of the whole Minkowski sum (cost m^n; small cases only)."""
     W = quality.primitive_wrenches(a, b, A, mu, m)
@@ -266,9 +261,9 @@ def test_bad_load_and_radius():
     with pytest.raises(ValueError, match="radius must be in \\[0.001, 10\\] m, got 10.0000001"):
         grasp.eta(*SQUARE, 10.0000001)  # the value as given, not rounded
     with pytest.raises(ValueError, match="mass must be in \\[0, 1000\\] kg"):
-        grasp.min_grasp_force(*SQUARE, A, -0.1, 0.5)
+        force.min_grasp_force(*SQUARE, A, -0.1, 0.5)
     with pytest.raises(ValueError, match="mu must be in \\[0.001, 10\\]"):
-        grasp.min_grasp_force(*SQUARE, A, 0.1, 0.0)
+        force.min_grasp_force(*SQUARE, A, 0.1, 0.0)
     with pytest.raises(ValueError, match="variant must be one of corrected, printed"):
         grasp.eta(*SQUARE, A, "other")
 
