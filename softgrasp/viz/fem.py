@@ -10,16 +10,31 @@ from __future__ import annotations
 
 import numpy as np
 
-from softgrasp.fem import mesh as fmesh
 from softgrasp.viz.axes import axes
 
 COLOURS = {"step": "tab:blue", "sine": "tab:orange", "ramp": "tab:green"}
 
 
-def profile(geometry, fillet_radius=fmesh.FILLET_RADIUS, title=None, ax=None):
-    """The finger's longitudinal section (the stand-in for Fig. 1b-c): body, chambers, bottom layer (mm)."""
+def _section_frame(ax, title):
+    """Equal aspect, lengths in mm and the title: the frame of every section drawing here."""
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("y (mm)")
+    if title:
+        ax.set_title(title)
+    return ax
+
+
+def profile(geometry, fillet_radius=None, title=None, ax=None):
+    """The finger's longitudinal section (the stand-in for Fig. 1b-c): body, chambers, bottom layer (mm).
+
+    ``fillet_radius`` (m): the fillets as meshed (default :data:`softgrasp.fem.mesh.FILLET_RADIUS`).
+    """
+    from softgrasp.fem import mesh as fmesh  # scikit-fem and Triangle load only when a section is drawn
+
     ax = axes(ax, figsize=(10, 2.5))
-    fm = fmesh.mesh_finger(geometry, 2e-3, fillet_radius)
+    r = fmesh.FILLET_RADIUS if fillet_radius is None else fillet_radius
+    fm = fmesh.mesh_finger(geometry, 2e-3, r)
     body, cavities = fm.polygons
     ax.fill(*(body.T * 1e3), color="0.85", lw=0.8, ec="0.3")
     for c in cavities:
@@ -27,12 +42,7 @@ def profile(geometry, fillet_radius=fmesh.FILLET_RADIUS, title=None, ax=None):
     L, tb = geometry.length, geometry.bottom_thickness
     ax.fill([0, L * 1e3, L * 1e3, 0], [0, 0, tb * 1e3, tb * 1e3], color="k")
     ax.plot([0, 0], [-2, geometry.height * 1e3 + 2], color="k", lw=3)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (mm)")
-    ax.set_ylabel("y (mm)")
-    if title:
-        ax.set_title(title)
-    return ax
+    return _section_frame(ax, title)
 
 
 def deformed(result, index=0, vmax=None, cmap="viridis", title=None, ax=None):
@@ -43,15 +53,10 @@ def deformed(result, index=0, vmax=None, cmap="viridis", title=None, ax=None):
     pts = np.asarray(f["points"]) * 1e3
     vm = np.asarray(f["von_mises"]) / 1e6
     ns = result["mesh"].get("n_silicone", len(vm))
-    ax.tripcolor(pts[0], pts[1], tri[:ns], facecolors=vm[:ns], cmap=cmap, vmin=0.0,
-                       vmax=vmax if vmax is not None else float(np.quantile(vm[:ns], 0.99)), shading="flat")
+    top = vmax if vmax is not None else float(np.quantile(vm[:ns], 0.99))
+    ax.tripcolor(pts[0], pts[1], tri[:ns], facecolors=vm[:ns], cmap=cmap, vmin=0.0, vmax=top, shading="flat")
     ax.triplot(pts[0], pts[1], tri[ns:], color="k", lw=0.6)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (mm)")
-    ax.set_ylabel("y (mm)")
-    if title:
-        ax.set_title(title)
-    return ax
+    return _section_frame(ax, title)
 
 
 def curves(results, key, ylabel, analytical=None, style="-o", ax=None):
