@@ -139,9 +139,20 @@ def _solve_socp(Geq, mu, w, offset, slope, equal=False):
     # rows: r balance (zero cone), n normal bounds (nonnegative, or zero with equal), s >= 0, n Lorentz cones
     cones = [clarabel.ZeroConeT(r + n if equal else r), clarabel.NonnegativeConeT(1 if equal else n + 1)]
     cones += [clarabel.SecondOrderConeT(3)] * n
+    return _clarabel(q, A, b, cones, tol=1e-10)
+
+
+def _clarabel(q, A, b, cones, tol=None):
+    """min q.x subject to b - A x in ``cones`` (no quadratic term), by Clarabel.
+
+    ``tol``: its feasibility and gap tolerances (``None``: Clarabel's defaults). Returns
+    ``(status, x)``.
+    """
     settings = clarabel.DefaultSettings()
     settings.verbose = False
-    settings.tol_feas = settings.tol_gap_abs = settings.tol_gap_rel = 1e-10
+    if tol is not None:
+        settings.tol_feas = settings.tol_gap_abs = settings.tol_gap_rel = tol
+    nv = len(q)
     solver = clarabel.DefaultSolver(sparse.csc_matrix((nv, nv)), q, sparse.csc_matrix(A), b, cones, settings)
     sol = solver.solve()
     return str(sol.status), np.asarray(sol.x)
@@ -216,11 +227,7 @@ def _solve_lp_clarabel(c, A_ub, A_eq, b_eq, n):
     A = np.vstack([A_eq, A_ub, sign])
     b = np.concatenate([b_eq, np.zeros(len(A_ub) + n + 1)])
     cones = [clarabel.ZeroConeT(len(b_eq)), clarabel.NonnegativeConeT(len(A_ub) + n + 1)]
-    settings = clarabel.DefaultSettings()
-    settings.verbose = False
-    solver = clarabel.DefaultSolver(sparse.csc_matrix((nv, nv)), c, sparse.csc_matrix(A), b, cones, settings)
-    sol = solver.solve()
-    return str(sol.status), np.asarray(sol.x)
+    return _clarabel(c, A, b, cones)
 
 
 def _refine(x, A_eq, b_eq, A_ub, bounds, tol=1e-7):
