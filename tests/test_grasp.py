@@ -123,6 +123,8 @@ def test_closed_forms_defined_where_a_design_exists():
         b = 2 * np.pi * np.arange(n) / n
         assert grasp.eta(np.full(n, np.pi / 2), b, A) == pytest.approx(grasp.eta_equatorial_polygon(n, A), rel=1e-12)
     assert grasp.eta_optimum(3, A, True) == grasp.eta_equatorial_polygon(3, A)
+    with pytest.raises(ValueError, match=r"n_contacts must be an integer in \[3, 8\], got 2"):
+        grasp.eta_equatorial_polygon(2, A)
 
 
 def test_from_five_contacts_a_pole_contact_beats_the_equatorial_polygon():
