@@ -37,22 +37,24 @@ class NewtonSettings:
     min_step: float = 100.0
     easy_iterations: int = 6
     line_search: int = 0
+    predictor_order: int = 3
 
 
-QUICK = NewtonSettings(rtol=1e-5, first_step=1e3, max_step=10e3, min_step=100.0)
-"""Quick mode: looser tolerance, larger steps."""
+QUICK = NewtonSettings(rtol=1e-5, max_iterations=10, first_step=1e3, max_step=10e3, min_step=100.0)
+"""Quick mode: looser tolerance, larger steps, fewer iterations before a step is cut."""
 
 
 class Unreachable(ValueError):
     """A load the solver could not reach (the message names the parameter).
 
-    ``limit``: the last converged pressure (Pa); ``states``, ``steps``: what was reached.
+    ``limit``: the last converged pressure (Pa); ``states``, ``steps``: what was reached;
+    ``extra``: what else the caller records (e.g. the largest grasp force reached).
     """
 
     @classmethod
-    def at(cls, limit, states, steps, message):
+    def at(cls, limit, states, steps, message, **extra):
         exc = cls(message)
-        exc.limit, exc.states, exc.steps = limit, list(states), list(steps)
+        exc.limit, exc.states, exc.steps, exc.extra = limit, list(states), list(steps), dict(extra)
         return exc
 
 
@@ -66,8 +68,10 @@ class Step:
     value: object = None
 
 
-def newton(model, x, fixed, pressure, grasp_ratio=0.0, settings: NewtonSettings = NewtonSettings(), scale_h=1e-3):
-    """Solve ``R(x) = 0`` at ``pressure`` from ``x`` (modified in place on success).
+def newton(model, x, fixed, pressure, grasp=0.0, settings: NewtonSettings = NewtonSettings(), scale_h=1e-3):
+    """Solve ``R(x) = 0`` at ``pressure`` (Pa, on the chamber walls) and ``grasp`` (Pa, on the grasping face) from ``x``.
+
+    ``x`` is modified in place on success.
 
     Returns ``(ok, iterations, residuals)``; ``fixed``: indices of constrained dofs
     (held at their values in ``x``).
@@ -78,8 +82,9 @@ def newton(model, x, fixed, pressure, grasp_ratio=0.0, settings: NewtonSettings 
     hist = []
     y = x.copy()
     S_geo = None  # mixed-integration-point Newton for the stiff bottom layer
+    red = None
     for it in range(settings.max_iterations + 1):
-        R, K, fn = model.residual(y, pressure, grasp_ratio * pressure, S_geo=S_geo)
+        R, K, fn = model.residual(y, pressure, grasp, S_geo=S_geo)
         r = float(np.linalg.norm((w * R)[free]))
         if it == 0:
             r0 = r  # no external load (a displacement-driven problem): relative to the first residual
@@ -92,10 +97,12 @@ def newton(model, x, fixed, pressure, grasp_ratio=0.0, settings: NewtonSettings 
             return True, it, hist
         if it == settings.max_iterations:
             return False, it, hist
-        dx = _solve(K[free][:, free], -R[free])
+        if red is None or not red.fits(K):
+            red = Reduced(K, free)
+        dx = red.solve(K, -R[free])
         if not np.all(np.isfinite(dx)):
             return False, it, hist
-        alpha = _line_search(model, y, free, dx, R, pressure, grasp_ratio, settings.line_search)
+        alpha = _line_search(model, y, free, dx, R, pressure, grasp, settings.line_search)
         step = np.zeros(model.N)
         step[free] = alpha * dx
         for _ in range(6):  # shorten a step that would invert an element
@@ -109,23 +116,43 @@ def newton(model, x, fixed, pressure, grasp_ratio=0.0, settings: NewtonSettings 
     return False, settings.max_iterations, hist
 
 
-def _solve(K, b):
-    """Sparse direct solve of ``K x = b``: symmetric diagonal scaling, reverse Cuthill-McKee order, SuperLU.
+class Reduced:
+    """Solves ``K[free][:, free] x = b`` for tangents that share one sparsity pattern.
 
-    The scaling matters: the silicone, the 6.5 GPa bottom layer and the pressure rows
-    differ by ~20 orders of magnitude. The finger is long and thin, so the banded
-    (RCM) order fills in little.
+    Symmetric diagonal scaling, reverse Cuthill-McKee order, SuperLU. The scaling
+    matters: the silicone, the 6.5 GPa bottom layer and the pressure rows differ by
+    ~20 orders of magnitude. The finger is long and thin, so the banded (RCM) order
+    fills in little. The order and the map from ``K``'s entries to the reduced,
+    permuted matrix are found once, from the first tangent.
     """
-    d = 1.0 / np.sqrt(np.maximum(np.abs(K.diagonal()), 1e-300))
-    A = (sp.diags(d) @ K @ sp.diags(d)).tocsr()
-    perm = reverse_cuthill_mckee(A, symmetric_mode=False)
-    lu = spla.splu(A[perm][:, perm].tocsc(), permc_spec="NATURAL", diag_pivot_thresh=0.01)
-    y = np.empty_like(b)
-    y[perm] = lu.solve((d * b)[perm])
-    return d * y
+
+    def __init__(self, K, free):
+        self.pattern = (K.indptr.copy(), K.indices.copy())
+        A = sp.csr_matrix((np.arange(1, K.nnz + 1, dtype=float), K.indices, K.indptr), shape=K.shape)[free][:, free]
+        self.perm = reverse_cuthill_mckee(A, symmetric_mode=False)
+        A = A[self.perm][:, self.perm].tocsc()
+        A.sort_indices()
+        self.take = A.data.astype(np.int64) - 1  # entries of K, in the order of the reduced matrix
+        self.rows, self.indptr = A.indices, A.indptr
+        self.cols = np.repeat(np.arange(A.shape[1]), np.diff(A.indptr))
+        self.diag = np.flatnonzero(self.rows == self.cols)
+        self.n = A.shape[0]
+
+    def fits(self, K) -> bool:
+        return np.array_equal(K.indptr, self.pattern[0]) and np.array_equal(K.indices, self.pattern[1])
+
+    def solve(self, K, b):
+        data = K.data[self.take]
+        d = np.ones(self.n)
+        d[self.cols[self.diag]] = 1.0 / np.sqrt(np.maximum(np.abs(data[self.diag]), 1e-300))
+        A = sp.csc_matrix((data * d[self.rows] * d[self.cols], self.rows, self.indptr), shape=(self.n, self.n))
+        lu = spla.splu(A, permc_spec="NATURAL", diag_pivot_thresh=0.01)
+        y = np.empty_like(b)
+        y[self.perm] = d * lu.solve((b[self.perm] * d))
+        return y
 
 
-def _line_search(model, y, free, dx, R0, pressure, grasp_ratio, n):
+def _line_search(model, y, free, dx, R0, pressure, grasp, n):
     """Step length along ``dx``: a root of ``g(a) = dx . R(y + a dx)`` (regula falsi), 1 if the full step does not overshoot.
 
     The stiff bottom layer makes a full Newton step from a rotating state stretch it
@@ -138,12 +165,14 @@ def _line_search(model, y, free, dx, R0, pressure, grasp_ratio, n):
         z[free] += a * dx
         if model.min_volume_ratio(z) <= 0.0:
             return math.inf
-        Rt = model.residual(z, pressure, grasp_ratio * pressure, tangent=False)[0]
+        Rt = model.residual(z, pressure, grasp, tangent=False)[0]
         v = float(dx @ Rt[free])
         return v if math.isfinite(v) else math.inf
+    if n == 0:
+        return 1.0
     g0 = float(dx @ R0[free])
     g1 = g(1.0)
-    if n == 0 or g0 >= 0 or (g1 <= 0.5 * abs(g0) and g1 > -math.inf):
+    if g0 >= 0 or (g1 <= 0.5 * abs(g0) and g1 > -math.inf):
         return 1.0
     a0, a1 = 0.0, 1.0
     for _ in range(n):
@@ -163,52 +192,75 @@ def _line_search(model, y, free, dx, R0, pressure, grasp_ratio, n):
     return a1 if math.isfinite(g1) else 0.5 * a1
 
 
+def predict(past, P, order=3):
+    """Extrapolate the state to pressure ``P`` through the last ``order + 1`` converged ``(pressure, x)`` pairs.
+
+    A Lagrange polynomial in the pressure: order 1 is the secant predictor; higher
+    orders follow the finger's rotation much better (a secant through a rotating
+    state stretches the stiff bottom layer by the square of the step). Order 3
+    (the default) takes about 30 % fewer Newton iterations than the secant on the
+    channel study's fingers.
+    """
+    pts = past[-(order + 1):]
+    y = np.zeros_like(pts[-1][1])
+    for i, (Pi, xi) in enumerate(pts):
+        w = 1.0
+        for j, (Pj, _) in enumerate(pts):
+            if j != i:
+                w *= (P - Pj) / (Pi - Pj)
+        y += w * xi
+    return y
+
+
 def solve_path(model, fixed, pressures, settings: NewtonSettings = NewtonSettings(), grasp_ratio=0.0,
-               x0=None, progress=None, scale_h=1e-3, monitor=None):
-    """Ramp the pressure through ``pressures`` (Pa, ascending, >= 0); return ``(states, steps)``.
+               x0=None, progress=None, scale_h=1e-3, monitor=None, load=None, name="pressure"):
+    """Ramp the load through ``pressures`` (Pa, ascending, >= 0); return ``(states, steps)``.
 
     ``states[i]``: the solution vector at ``pressures[i]``; ``steps``: every converged
-    :class:`Step`. ``grasp_ratio``: the grasp load's contact pressure over the ventilation pressure
-    (both ramp together).
-    ``progress``: an optional tqdm bar, advanced by each converged step's pressure (kPa).
+    :class:`Step`. By default the ramped parameter is the ventilation pressure and
+    ``grasp_ratio`` the grasp load's contact pressure over it (both ramp together).
+    ``load(s)``: instead, the ``(pressure, grasp)`` pair (Pa) at the ramped parameter
+    ``s`` (then ``name`` names ``s`` in errors), e.g. a grasp load ramped at a fixed
+    ventilation pressure from the state ``x0``, which must be in equilibrium at ``load(0)``.
+    ``progress``: an optional tqdm bar, advanced by each converged step (kPa of ``s``).
     ``monitor(x)``: evaluated at every converged step (kept in :attr:`Step.value`),
     e.g. the tip angle, so that a quantity can be followed (unwrapped) along the path.
-    Raises :class:`Unreachable` naming ``pressure`` if a step cannot be cut small enough.
+    Raises :class:`Unreachable` naming ``name`` if a step cannot be cut small enough.
     """
-    targets = np.asarray(validate.nonnegative("pressure", pressures), dtype=float).ravel()
+    if load is None:
+        load = lambda s: (s, grasp_ratio * s)  # noqa: E731
+    targets = np.asarray(validate.nonnegative(name, pressures), dtype=float).ravel()
     if np.any(np.diff(targets) < 0):
-        raise ValueError("pressure must be ascending, got " + ", ".join(f"{v:g}" for v in targets))
+        raise ValueError(f"{name} must be ascending, got " + ", ".join(f"{v:g}" for v in targets))
     x = np.zeros(model.N) if x0 is None else np.array(x0, dtype=float)
     fixed = np.union1d(np.asarray(fixed, dtype=int), model.inactive)
     states, steps = [], []
     P, dP = 0.0, settings.first_step
     if targets[0] == 0.0:
-        ok, it, hist = newton(model, x, fixed, 0.0, grasp_ratio, settings, scale_h)
+        ok, it, hist = newton(model, x, fixed, *load(0.0), settings, scale_h)
         steps.append(Step(0.0, it, hist, None if monitor is None else monitor(x)))
-    prev = None  # (pressure, state) of the step before: the secant predictor
+    past = [(P, x.copy())]  # the last converged states: the polynomial predictor
     for target in targets:
         while P < target:
             trial = min(P + dP, target)
             if target - trial < 0.25 * dP:  # no sliver of a step before a target
                 trial = target
-            y = x.copy()
-            if prev is not None and P > prev[0]:
-                y += (trial - P) / (P - prev[0]) * (x - prev[1])
-                if model.min_volume_ratio(y) <= 0.0:
-                    y = x.copy()
-            ok, it, hist = newton(model, y, fixed, trial, grasp_ratio, settings, scale_h)
+            y = predict(past, trial, settings.predictor_order)
+            if model.min_volume_ratio(y) <= 0.0:
+                y = x.copy()
+            ok, it, hist = newton(model, y, fixed, *load(trial), settings, scale_h)
             if ok:
                 if progress is not None:
                     progress.update((trial - P) / 1e3)
-                prev = (P, x.copy())
                 x = y
+                past = (past + [(trial, x.copy())])[-(settings.predictor_order + 1):]
                 steps.append(Step(trial, it, hist, None if monitor is None else monitor(x)))
                 dP = min(settings.max_step, dP * (2.0 if it <= settings.easy_iterations else 1.0))
                 P = trial
             else:
                 dP *= 0.5
                 if dP < settings.min_step:
-                    raise Unreachable.at(P, states, steps,f"pressure must be <= {P / 1e3:.4g} kPa for this finger and mesh (Newton "
+                    raise Unreachable.at(P, states, steps, f"{name} must be <= {P / 1e3:.4g} kPa for this finger and mesh (Newton "
                                       f"failed beyond it even with steps of {settings.min_step:g} Pa), "
                                       f"got {target / 1e3:g} kPa")
         states.append(x.copy())

@@ -100,7 +100,8 @@ def save(case: Case, result: dict, cache_dir=GENERATED) -> None:
         with open(tmp, "wb") as fh:
             np.savez_compressed(fh, **arrays)
     write_json_atomic(js, {"inputs": case.inputs(), "versions": _versions(), "rows": result["rows"],
-                           "steps": result["steps"], "mesh": mesh, "limit_pa": result.get("limit_pa")})
+                           "steps": result["steps"], "mesh": mesh, "limit_pa": result.get("limit_pa"),
+                           "grasp_limit_n": result.get("grasp_limit_n")})
 
 
 def run_cached(case: Case, cache_dir=GENERATED, progress: bool = False, use_cache: bool = True) -> dict:
@@ -115,6 +116,13 @@ def run_cached(case: Case, cache_dir=GENERATED, progress: bool = False, use_cach
         save(case, result, cache_dir)
     result["cached"] = False
     return result
+
+
+def _one_thread():
+    """Pool initializer: one BLAS thread per worker process (the pool already uses every core)."""
+    from threadpoolctl import threadpool_limits
+
+    threadpool_limits(1)
 
 
 def _job(args):
@@ -143,7 +151,7 @@ def sweep(cases, workers: int | None = None, cache_dir=GENERATED, use_cache: boo
             bar.update()
     else:
         own = executor is None
-        ex = executor or cf.ProcessPoolExecutor(max_workers=n)
+        ex = executor or cf.ProcessPoolExecutor(max_workers=n, initializer=_one_thread)
         try:
             futures = {ex.submit(_job, j): i for i, j in enumerate(jobs)}
             for fut in cf.as_completed(futures):
