@@ -39,6 +39,11 @@ BULK_RATIO = 1000.0
 """Default ``K / mu`` of the silicone (nu = 0.4995): nearly incompressible, as silicone rubbers are."""
 
 
+GRASP_LOADS = ("follower", "dead")
+"""How the grasp load acts: ``follower``, a contact pressure normal to the deformed grasping face
+(as the held object presses on it); ``dead``, a load fixed in +y (as a point load in Abaqus)."""
+
+
 def _cof_stack(G):
     """cof of every 2 x 2 tensor in ``G`` (axes 1, 2)."""
     return np.stack([np.stack([G[:, 1, 1], -G[:, 1, 0]], 1), np.stack([-G[:, 0, 1], G[:, 0, 0]], 1)], 1)
@@ -68,7 +73,7 @@ class SectionModel:
 
     def __init__(self, mesh, silicone, bottom=(), pressure_facets=(), load_facets=(),
                  silicone_material="paper", bottom_material="table1-bottom", bulk_ratio=BULK_RATIO,
-                 mullins=None, W_max=None, intorder: int = 4):
+                 mullins=None, W_max=None, intorder: int = 4, grasp_load: str = "follower"):
         self.mesh = mesh
         self.yeoh = mat.as_material(silicone_material)
         if not hasattr(self.yeoh, "coefficients") or getattr(self.yeoh, "variant", "") == "printed":
@@ -91,10 +96,13 @@ class SectionModel:
         self.p_dofs = np.unique(self.pb.element_dofs) + self.Nu
         self.inactive = np.setdiff1d(np.arange(self.Nu, self.N), self.p_dofs)  # p at bottom-layer-only nodes
         self.mullins = mullins
+        self.grasp_load = validate.choice("grasp_load", grasp_load, GRASP_LOADS)
         self.W_max = None if W_max is None else np.asarray(W_max, dtype=float)
         self._G = {k: self._grads(b) for k, b in (("s", self.ub), ("b", self.bb), ("f", self.fb), ("l", self.lb))
                    if b is not None}
         self._Phi = np.stack([self.pb.basis[c][0].value for c in range(self.pb.Nbfun)])
+        self._pdofs = self.pb.element_dofs + self.Nu  # the pressure field's dofs in x, per element
+        self._patterns = {}  # CSR patterns of the tangent, by the set of element blocks
 
     @staticmethod
     def _grads(basis):
@@ -119,14 +127,17 @@ class SectionModel:
         return F, p, P, A, J, JG, W, s33
 
     def _scatter(self, blocks, R):
-        rows, cols, data = [], [], []
-        for (rd, cd, Ke) in blocks:
-            rows.append(np.broadcast_to(rd.T[:, :, None], Ke.shape).ravel())
-            cols.append(np.broadcast_to(cd.T[:, None, :], Ke.shape).ravel())
-            data.append(Ke.ravel())
-        K = sp.coo_matrix((np.concatenate(data), (np.concatenate(rows), np.concatenate(cols))),
-                          shape=(self.N, self.N)).tocsr()
-        return R, K
+        """Sum the element blocks ``(row dofs, col dofs, Ke)`` into a CSR matrix; the pattern is built once per set of blocks."""
+        key = tuple((id(rd), id(cd)) for rd, cd, _ in blocks)
+        if key not in self._patterns:
+            rows = np.concatenate([np.broadcast_to(rd.T[:, :, None], Ke.shape).ravel() for rd, cd, Ke in blocks])
+            cols = np.concatenate([np.broadcast_to(cd.T[:, None, :], Ke.shape).ravel() for rd, cd, Ke in blocks])
+            ij, where = np.unique(rows.astype(np.int64) * self.N + cols, return_inverse=True)
+            indptr = np.searchsorted(ij // self.N, np.arange(self.N + 1)).astype(np.int32)
+            self._patterns[key] = (indptr, (ij % self.N).astype(np.int32), where.ravel(), len(ij))
+        indptr, indices, where, nnz = self._patterns[key]
+        data = np.bincount(where, weights=np.concatenate([Ke.ravel() for _, _, Ke in blocks]), minlength=nnz)
+        return R, sp.csr_matrix((data, indices, indptr), shape=(self.N, self.N))
 
     def bottom_stress_after(self, x, dx):
         """The bottom layer's stress of the linearised strain after the Newton step ``dx`` (for ``S_geo``)."""
@@ -160,7 +171,7 @@ class SectionModel:
         blocks = []
         F, p, P, A, J, JG, W, s33 = self._silicone(x)
         G, dx, Phi = self._G["s"], self.ub.dx, self._Phi
-        ud, pd = self.ub.element_dofs, self.pb.element_dofs + self.Nu
+        ud, pd = self.ub.element_dofs, self._pdofs
         np.add.at(R, ud, _es("aijeq,ijeq,eq->ae", G, P, dx))
         np.add.at(R, pd, _es("ceq,eq->ce", Phi, (J - 1.0 - p / self.K) * dx))
         if tangent:
@@ -180,11 +191,14 @@ class SectionModel:
         f2 = 0.0
         if self.fb is not None and pressure != 0.0:
             f2 += self._follower(x, self.fb, self._G["f"], pressure, R, blocks, tangent)
-        if self.lb is not None and grasp != 0.0:  # a dead load, up (+y) on the grasping face, as a point
-            V = np.stack([self.lb.basis[a][0].value for a in range(self.lb.Nbfun)])  # load in Abaqus
-            fe = _es("aifq,i,fq->af", V, np.array([0.0, grasp]), self.lb.dx)
-            np.add.at(R, self.lb.element_dofs, -fe)
-            f2 += float(np.sum(fe**2))
+        if self.lb is not None and grasp != 0.0:
+            if self.grasp_load == "follower":  # the object's contact pressure, normal to the deformed face
+                f2 += self._follower(x, self.lb, self._G["l"], grasp, R, blocks, tangent)
+            else:  # a dead load, up (+y) on the grasping face, as a point load in Abaqus
+                V = np.stack([self.lb.basis[a][0].value for a in range(self.lb.Nbfun)])
+                fe = _es("aifq,i,fq->af", V, np.array([0.0, grasp]), self.lb.dx)
+                np.add.at(R, self.lb.element_dofs, -fe)
+                f2 += float(np.sum(fe**2))
         if not tangent:
             return R, None, math.sqrt(f2)
         return (*self._scatter(blocks, R), math.sqrt(f2))
@@ -212,4 +226,4 @@ class SectionModel:
         return x[: self.Nu][self.ub.nodal_dofs]
 
 
-__all__ = ["BULK_RATIO", "SectionModel", "mullins_eta"]
+__all__ = ["BULK_RATIO", "GRASP_LOADS", "SectionModel", "mullins_eta"]

@@ -25,12 +25,15 @@ paper's units):
 case (``mullins_preconditioning`` > 0) first ramps the virgin finger to that
 pressure, keeps the largest virgin energy every quadrature point saw, and then
 ramps the Ogden-Roxburgh-softened finger through the pressures. The grasp case
-(``grasp_force`` > 0) adds the object's reaction as a uniform dead load in +y
-(away from the bending side, fixed in direction as a point load in Abaqus) on
-the last ``grasp_length`` of the grasping (bottom) face, ``grasp_force / (width *
-grasp_length)``, growing with the ventilation pressure to its full value at
-the last pressure (softgrasp's assumption: the paper says only "the equivalent
-force 1 N is applied to the grasping surface"). The blocked case (``blocked``)
+(``grasp_force`` > 0, one pressure) first ventilates the finger to that pressure and
+then, at that pressure, ramps the object's reaction, uniform over the last
+``grasp_length`` of the grasping (bottom) face, to ``grasp_force / (width *
+grasp_length)``: with ``grasp_load="follower"`` (default) a contact pressure normal
+to the deformed face, as a held object presses on it; with ``"dead"`` a load fixed
+in +y, as a point load in Abaqus (softgrasp's assumptions: the paper says only
+"the equivalent force 1 N is applied to the grasping surface"). If Newton finds no
+equilibrium beyond some force (a limit point: the finger gives way), the result's
+``grasp_limit_n`` says how far it got. The blocked case (``blocked``)
 holds the tip face straight in y and reports ``blocked_force_n``, the force on
 that support times the finger's width (plane strain: forces per unit width).
 """
@@ -46,7 +49,7 @@ from softgrasp import material as mat
 from softgrasp import validate
 from softgrasp.fem import mesh as fmesh
 from softgrasp.fem import solver
-from softgrasp.fem.model import BULK_RATIO, SectionModel
+from softgrasp.fem.model import BULK_RATIO, GRASP_LOADS, SectionModel
 
 PAPER_PRESSURES = (25e3, 45e3, 65e3, 75e3, 80e3)
 """The paper's load cases (Pa), Section 2.2."""
@@ -80,6 +83,7 @@ class Case:
     bulk_ratio: float = BULK_RATIO
     grasp_force: float = 0.0
     grasp_length: float = 0.01
+    grasp_load: str = "follower"
     mullins_preconditioning: float = 0.0
     blocked: bool = False
     geometry: tuple = ()  # (field, value) pairs changed from the default FingerGeometry
@@ -95,6 +99,9 @@ class Case:
         h = self.mesh_size if self.mesh_size is not None else (QUICK_MESH if self.quick else fmesh.MESH_SIZE)
         object.__setattr__(self, "mesh_size", float(validate.positive("mesh_size", h)))
         validate.nonnegative("grasp_force", self.grasp_force)
+        validate.choice("grasp_load", self.grasp_load, GRASP_LOADS)
+        if self.grasp_force > 0 and len(P) != 1:
+            raise ValueError(f"pressure must be one value with a grasp load (it acts at that pressure), got {len(P)}")
         validate.in_range("mullins_preconditioning", self.mullins_preconditioning, 0.0, PRESSURE_LIMIT)
         object.__setattr__(self, "geometry", tuple(sorted(dict(self.geometry).items())))
 
@@ -133,7 +140,7 @@ def stress_measures(st: dict) -> dict:
 def _build(case: Case, fm, mullins=None, W_max=None):
     model = SectionModel(fm.mesh, fm.silicone, fm.bottom, fm.cavity_facets,
                          fm.grasp_facets if case.grasp_force > 0 else (), case.material, "table1-bottom",
-                         case.bulk_ratio, mullins, W_max)
+                         case.bulk_ratio, mullins, W_max, grasp_load=case.grasp_load)
     fixed = model.basis().get_dofs(facets=fm.base_facets).all()
     if case.blocked:  # the tip face held in y (free to slide along the finger): the blocked tip force
         tip = model.basis().get_dofs(lambda X: X[0] > fm.geometry.length * (1 - 1e-9)).all("u^2")
@@ -148,13 +155,30 @@ def blocked_force(fm, model, x) -> float:
     return float(-R[tip].sum()) * fm.geometry.width
 
 
+def grasp_pressure(case: Case, geometry) -> float:
+    """The grasp load's contact pressure (Pa): ``grasp_force`` over the finger's width times ``grasp_length``."""
+    return case.grasp_force / (geometry.width * case.grasp_length)
+
+
 def _path(case, fm, model, fixed, pressures, progress):
-    g = fm.geometry
-    ratio = 0.0
-    if case.grasp_force > 0:
-        ratio = case.grasp_force / (g.width * case.grasp_length) / pressures[-1]
-    return solver.solve_path(model, fixed, pressures, case.settings(), grasp_ratio=ratio, progress=progress,
-                             scale_h=case.mesh_size, monitor=lambda x: tip_angle(fm, model, x))
+    """Ramp the ventilation pressure through ``pressures``; with a grasp load, then ramp it at the last pressure."""
+    monitor = lambda x: tip_angle(fm, model, x)  # noqa: E731
+    states, steps = solver.solve_path(model, fixed, pressures, case.settings(), progress=progress,
+                                      scale_h=case.mesh_size, monitor=monitor)
+    if case.grasp_force <= 0:
+        return states, steps
+    P = pressures[-1]
+    try:
+        gs, gsteps = solver.solve_path(model, fixed, [grasp_pressure(case, fm.geometry)], case.settings(),
+                                       x0=states[-1], progress=progress, scale_h=case.mesh_size, monitor=monitor,
+                                       load=lambda s: (P, s), name="grasp pressure")
+    except solver.Unreachable as exc:  # the grasp load not reached: the limit as a fraction of the force
+        frac = exc.limit / grasp_pressure(case, fm.geometry)
+        raise solver.Unreachable.at(P, states[:-1], steps, f"grasp_force must be <= {frac * case.grasp_force:.3g} N "
+                                    f"at {P / 1e3:g} kPa for this finger and mesh, got {case.grasp_force:g} N",
+                                    grasp_limit_n=frac * case.grasp_force) from exc
+    return states[:-1] + gs, steps + [solver.Step(s.pressure and P, s.iterations, s.residuals, s.value)
+                                      for s in gsteps]
 
 
 def run(case: Case, progress: bool = False, keep_fields: bool = True) -> dict:
@@ -169,24 +193,26 @@ def run(case: Case, progress: bool = False, keep_fields: bool = True) -> dict:
     fm = fmesh.mesh_finger(case.finger_geometry(), case.mesh_size, case.fillet_radius, case.grasp_length)
     model, fixed = _build(case, fm)
     total = (case.mullins_preconditioning + case.pressures[-1]) / 1e3
+    if case.grasp_force > 0:
+        total += grasp_pressure(case, fm.geometry) / 1e3
     bar = tqdm(total=total, desc=f"{case.channel} (kPa)", unit="kPa", disable=not progress, leave=False)
     W_max = None
     if case.mullins_preconditioning > 0:
         pre, pre_steps = _path(case, fm, model, fixed, [case.mullins_preconditioning], bar)
         W_max = model.stresses(pre[-1])["W"]  # the largest energy: the virgin energy grows along the ramp
         model, fixed = _build(case, fm, _mullins_default(), W_max)
-    limit = None
+    limit, extra = None, {}
     try:
         states, steps = _path(case, fm, model, fixed, list(case.pressures), bar)
     except solver.Unreachable as exc:  # keep what was reached; the rest is reported as not reached
-        states, steps, limit = exc.states, exc.steps, exc.limit
+        states, steps, limit, extra = exc.states, exc.steps, exc.limit, exc.extra
     bar.close()
     theta0 = math.pi / 2
     angles = np.unwrap([theta0] + [s.value for s in steps])[1:] if steps else []
     rows, fields, it_done, k = [], [], 0, 0
     b = fm.tip_nodes[0]
     for P, x in zip(case.pressures, states):
-        while k < len(steps) and steps[k].pressure < P:
+        while k + 1 < len(steps) and steps[k + 1].pressure <= P:  # the last step at P (after a grasp ramp)
             k += 1
         its = sum(s.iterations for s in steps[: k + 1]) - it_done
         it_done += its
@@ -212,7 +238,7 @@ def run(case: Case, progress: bool = False, keep_fields: bool = True) -> dict:
     mesh = {"triangles": fm.mesh.t, "reference": fm.mesh.p, "n_elements": fm.n_elements,
             "n_silicone": len(fm.silicone), "dofs": int(model.N), "mesh_size": case.mesh_size}
     return {"rows": rows, "steps": [(float(s.pressure), s.iterations) for s in steps], "mesh": mesh,
-            "fields": fields, "limit_pa": limit}
+            "fields": fields, "limit_pa": limit, "grasp_limit_n": extra.get("grasp_limit_n")}
 
 
 __all__ = ["PAPER_PRESSURES", "QUICK_MESH", "PRESSURE_LIMIT", "STRESS_QUANTILE", "Case", "run", "tip_angle",
