@@ -7,6 +7,13 @@ y up from the bottom face; lengths in m). Two traps of a 2D section are handled 
   it: in 3D the chambers are joined by a feed channel through the floor, held by
   the side walls; cut into a 2D section, such a channel would cut the chambered
   body off the floor and let it balloon. The pressure acts on each cavity's walls.
+  ``feed_channel > 0`` draws that trap on purpose, for the channel chapter to
+  show: the cavities and a channel of that height under their floors, from the
+  first chamber's front wall to the last one's back wall, become one cavity
+  (:func:`open_cavity`). The slots between chamber units reach down to the
+  floor's top, the channel's top: over the channel their bottoms are raised by
+  ``WEB`` (0.2 mm, softgrasp's choice), else the units would touch the channel
+  only at points and fall apart. ``WEB`` is also the least floor left under the channel.
 - **Re-entrant corners.** The cavity corners and the slot bottoms between
   chamber units are re-entrant for the silicone: with sharp corners the peak
   stress grows without bound as the mesh is refined. Every re-entrant corner is
@@ -41,6 +48,9 @@ FILLET_RADIUS = 0.3e-3
 
 MESH_SIZE = 1.0e-3
 """Default element size (m): the mesh-convergence study of the channel chapter justifies it."""
+
+WEB = 0.2e-3
+"""Thinnest silicone the open section keeps (m): under the feed channel, and between it and a slot's bottom."""
 
 
 def _turn(a, b, c):
@@ -97,6 +107,38 @@ def _on_polygon(points, polygon, tol):
     return np.min(np.einsum("kij,kij->ki", gap, gap), axis=1) <= tol * tol
 
 
+def _drop_collinear(P, tol=1e-12):
+    """The closed polygon ``P`` without vertices in the middle of a straight edge."""
+    a, c = np.roll(P, 1, axis=0), np.roll(P, -1, axis=0)
+    cross = (P[:, 0] - a[:, 0]) * (c[:, 1] - P[:, 1]) - (P[:, 1] - a[:, 1]) * (c[:, 0] - P[:, 0])
+    return P[np.abs(cross) > tol * np.max(np.abs(P)) ** 2]
+
+
+def open_cavity(cavities, depth: float) -> np.ndarray:
+    """The chambers joined into one cavity by a feed channel ``depth`` (m) high under their floors.
+
+    ``cavities``: the profile's counter-clockwise chambers, in order along x, each
+    starting with its floor edge ``(x0, y_f) -> (x1, y_f)`` at the common floor
+    top ``y_f``. Returns the union of the chambers and the rectangle ``[x0 of the
+    first, x1 of the last] x [y_f - depth, y_f]``, counter-clockwise: the channel's
+    floor, then each chamber from its right floor corner round its ceiling to its
+    left floor corner, from the last chamber to the first.
+    """
+    yf, xl, xr = cavities[0][0, 1], cavities[0][0, 0], cavities[-1][1, 0]
+    ring = [np.array([[xl, yf - depth], [xr, yf - depth]])] + [np.roll(c, -1, axis=0) for c in cavities[::-1]]
+    return _drop_collinear(np.concatenate(ring))
+
+
+def _open_section(profile, depth, tol):
+    """Body (slot bottoms over the channel raised by ``WEB``) and the one open cavity of :func:`open_cavity`."""
+    cav = open_cavity(profile.cavities, depth)
+    yf, xl, xr = profile.cavities[0][0, 1], cav[:, 0].min(), cav[:, 0].max()
+    body = profile.body.copy()
+    slot = (np.abs(body[:, 1] - yf) < tol) & (body[:, 0] > xl) & (body[:, 0] < xr)
+    body[slot, 1] += WEB
+    return body, [cav]
+
+
 @dataclass(frozen=True)
 class FingerMesh:
     """A meshed finger section (lengths in m).
@@ -106,7 +148,8 @@ class FingerMesh:
     the chamber walls (the pressure acts there); ``base_facets``: the clamped base
     (x = 0); ``grasp_facets``: the bottom face over ``grasp_length`` at the tip (the
     grasping surface); ``tip_nodes``: the vertices (bottom, top) of the tip face;
-    ``polygons``: the filleted body and cavities.
+    ``polygons``: the filleted body and cavities; ``feed_channel``: the open
+    channel's height (m; 0 for closed cells).
     """
 
     geometry: FingerGeometry
@@ -120,6 +163,7 @@ class FingerMesh:
     polygons: tuple
     mesh_size: float
     fillet_radius: float
+    feed_channel: float = 0.0
 
     @property
     def n_elements(self) -> int:
@@ -127,11 +171,15 @@ class FingerMesh:
 
 
 def mesh_finger(geometry: FingerGeometry | None = None, mesh_size: float = MESH_SIZE,
-                fillet_radius: float = FILLET_RADIUS, grasp_length: float = 0.01) -> FingerMesh:
+                fillet_radius: float = FILLET_RADIUS, grasp_length: float = 0.01,
+                feed_channel: float = 0.0) -> FingerMesh:
     """Mesh the finger's section: ``mesh_size`` (m, element edge), ``fillet_radius`` (m, >= 0).
 
     ``grasp_length`` (m): the length of bottom face at the tip that carries the
-    grasp load. Raises ValueError naming the parameter for sizes out of range.
+    grasp load. ``feed_channel`` (m, in [0, floor thickness - ``WEB``]): 0 for
+    closed cells; > 0, the height of an open feed channel joining every chamber
+    into one cavity (the trap of the module docstring). Raises ValueError naming
+    the parameter for sizes out of range.
     """
     g = geometry or FingerGeometry()
     if not hasattr(g, "profile"):
@@ -140,22 +188,25 @@ def mesh_finger(geometry: FingerGeometry | None = None, mesh_size: float = MESH_
     smallest = min(g.wall_thickness, g.roof_thickness, g.floor_thickness, g.gap or g.wall_thickness)
     r = float(validate.in_range("fillet_radius", fillet_radius, 0.0, 0.5 * smallest))
     gl = float(validate.in_range("grasp_length", grasp_length, 1e-4, g.length))
+    fc = float(validate.in_range("feed_channel", feed_channel, 0.0, max(0.0, g.floor_thickness - WEB), "m"))
     prof = g.profile()
-    body = fillet(prof.body, r, left=False, mesh_size=h)  # re-entrant for the solid: right turns of the CCW body
-    cavities = [fillet(c, r, left=True, mesh_size=h) for c in prof.cavities]  # convex corners of a cavity
+    tol = 1e-9 * g.length
+    outline, cells = _open_section(prof, fc, tol) if fc > 0 else (prof.body, prof.cavities)
+    body = fillet(outline, r, left=False, mesh_size=h)  # re-entrant for the solid: right turns of the CCW body
+    cavities = [fillet(c, r, left=True, mesh_size=h) for c in cells]  # convex corners of a cavity
     loops = [body] + cavities
     verts = np.concatenate(loops)
     segs, start = [], 0
     for lp in loops:
         segs.append(_loop(start, len(lp)))
         start += len(lp)
-    holes = np.array([c.mean(axis=0) for c in cavities])
+    # a point inside each cavity; the first chamber's (convex) vertex mean lies inside the open cavity
+    holes = np.array([c.mean(axis=0) for c in cavities] if fc == 0 else [prof.cavities[0].mean(axis=0)])
     area = math.sqrt(3) / 4 * h * h
     out = tr.triangulate({"vertices": verts, "segments": np.concatenate(segs), "holes": holes},
                          f"pq30a{area:.15f}Q")
     p, t = out["vertices"], out["triangles"]
     tb = g.bottom_thickness
-    tol = 1e-9 * g.length
     top_ids = np.flatnonzero(np.abs(p[:, 1] - tb) < tol)
     top_ids = top_ids[np.argsort(p[top_ids, 0])]
     bot_ids = len(p) + np.arange(len(top_ids))
@@ -175,7 +226,7 @@ def mesh_finger(geometry: FingerGeometry | None = None, mesh_size: float = MESH_
     tip = np.flatnonzero(np.abs(x - g.length) < tol)
     tip_nodes = (int(tip[np.argmin(y[tip])]), int(tip[np.argmax(y[tip])]))
     return FingerMesh(g, mesh, np.arange(n_sil), np.arange(n_sil, n_sil + len(strip)), bf[on_cav], base, grasp,
-                      tip_nodes, (body, tuple(cavities)), h, r)
+                      tip_nodes, (body, tuple(cavities)), h, r, fc)
 
 
-__all__ = ["FILLET_RADIUS", "MESH_SIZE", "fillet", "FingerMesh", "mesh_finger"]
+__all__ = ["FILLET_RADIUS", "MESH_SIZE", "WEB", "fillet", "open_cavity", "FingerMesh", "mesh_finger"]
