@@ -70,31 +70,44 @@ def _section(feed_channel):
     return fm, model, model.basis().get_dofs(facets=fm.base_facets).all()
 
 
-def _first_newton_step(model, fixed, pressure):
-    """The linearised response to ``pressure`` (Pa) from the undeformed section: displacement (m) per vertex."""
-    fixed = np.union1d(fixed, model.inactive)
-    free = np.setdiff1d(np.arange(model.N), fixed)
-    R, K, _ = model.residual(np.zeros(model.N), pressure, 0.0)
-    x = np.zeros(model.N)
-    x[free] = solver.Reduced(K, free).solve(K, -R[free])
-    return model.displacement(x)
+def _opening(fm, model, x):
+    """Change (m) of the channel's height under the back wall of the chamber before mid-length.
+
+    The vertical distance between two silicone points just above the channel's top
+    and just below its floor (in the closed finger: the same two points in the floor).
+    """
+    g = fm.geometry
+    c = g.profile().cavities[g.n_chambers // 2 - 1]
+    xw, eps = c[1, 0] + 0.5 * g.wall_thickness, 1e-5
+    v = model.basis().probes(np.array([[xw, xw], [g.floor_top + eps, g.floor_top - CHANNEL - eps]])) @ x[: model.Nu]
+    return float(v[2] - v[3])  # probes: (u_x, u_x, u_y, u_y) at the two points
 
 
-def test_open_section_comes_apart_where_the_closed_finger_converges():
-    """At 2 kPa the closed-cell finger converges in a few steps; the open one has no stiffness to follow.
+def test_open_section_fails_at_the_first_load_step_where_the_closed_finger_converges():
+    """At 2 kPa the closed-cell finger converges in a few load steps; Newton on the open one fails at the first.
 
     The channel cuts the chambered body off the floor: the chamber units hang on the
-    thin webs over the channel, held only at the end caps. Its linearised response is
-    thousands of times the closed finger's, and Newton fails at the first load step,
-    even cut to 100 Pa.
+    thin webs over the channel and are held only at the end caps, a near-mechanism.
     """
     fm, model, fixed = _section(0.0)
     states, steps = solver.solve_path(model, fixed, [2e3], solver.QUICK, scale_h=QUICK_MESH)
     assert len(states) == 1 and steps[-1].pressure == 2e3
-    closed = np.abs(_first_newton_step(model, fixed, 10.0)).max()
     fm, model, fixed = _section(CHANNEL)
-    with pytest.raises(solver.Unreachable) as exc:
+    with pytest.raises(solver.Unreachable, match="^pressure must be <= 0 kPa") as exc:
         solver.solve_path(model, fixed, [2e3], solver.QUICK, scale_h=QUICK_MESH)
-    assert exc.value.limit == 0.0 and exc.value.steps == []
-    opened = np.abs(_first_newton_step(model, fixed, 10.0)).max()
-    assert opened > 100 * closed  # 10 Pa: about 0.06 mm closed, 0.2 m open
+    assert exc.value.limit == 0.0 and exc.value.steps == []  # not even the smallest step, 100 Pa
+
+
+def test_open_section_balloons_at_half_a_pascal():
+    """An equilibrium of the open section at 0.5 Pa: the channel opens by millimetres; the closed floor by nanometres."""
+    settings = solver.NewtonSettings(max_iterations=25, line_search=4)
+    opening = {}
+    for fc in (0.0, CHANNEL):
+        fm, model, fixed = _section(fc)
+        x = np.zeros(model.N)
+        ok, _, _ = solver.newton(model, x, np.union1d(fixed, model.inactive), 0.5, settings=settings,
+                                 scale_h=QUICK_MESH)
+        assert ok
+        opening[fc] = _opening(fm, model, x)
+    assert opening[CHANNEL] > 1e-3  # about 6.8 mm: the chambered body lifts off the floor
+    assert abs(opening[0.0]) < 1e-8

@@ -14,6 +14,8 @@ y up from the bottom face; lengths in m). Two traps of a 2D section are handled 
   floor's top, the channel's top: over the channel their bottoms are raised by
   ``WEB`` (0.2 mm, softgrasp's choice), else the units would touch the channel
   only at points and fall apart. ``WEB`` is also the least floor left under the channel.
+  The open section is near a mechanism: the units hang on these webs, held to
+  the floor only at the end caps.
 - **Re-entrant corners.** The cavity corners and the slot bottoms between
   chamber units are re-entrant for the silicone: with sharp corners the peak
   stress grows without bound as the mesh is refined. Every re-entrant corner is
