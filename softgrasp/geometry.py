@@ -28,6 +28,8 @@ The defaults (100 x 20 x 18 mm, ten 9 mm chambers 12 mm tall, 1.5 mm walls, 2 mm
 roof, 0.1 mm paper-like bottom layer) are a typical PneuNet finger (softgrasp's
 choice: the paper gives no dimensions); with the paper's Yeoh values they bend
 through about 10-32 deg over the paper's 25-80 kPa (Ecoflex 00-30 curls a full turn by 47 kPa).
+:data:`SIZED` is a second, stronger geometry, sized (not measured) to the paper's
+reported capacity.
 """
 
 from __future__ import annotations
@@ -282,4 +284,15 @@ def _clean(points) -> np.ndarray:
     return np.array(keep)
 
 
-__all__ = ["CHANNELS", "N_HEIGHT", "N_ALONG", "Profile", "FingerGeometry"]
+SIZED = {"width": 0.040, "height": 0.024, "chamber_height": 0.017}
+"""A stronger finger (:class:`FingerGeometry` fields changed from the defaults, m), **sized, not measured**.
+
+40 mm wide, 24 mm tall, 17 mm chambers (all else as the default): chosen with the
+analytical finger of :mod:`softgrasp.finger` so that at Table 2's contacts on the
+54 mm sphere, with the rig's 5 deg outward tilt, it reaches about 3.5 N within
+100 kPa: enough for four fingers to hold the paper's heaviest sphere, 600 g, at
+mu = 0.5 near the paper's top pressure of 80 kPa. The default finger reaches about
+0.84 N there and holds only up to about 150 g. The rig chapters and the channel
+chapter use this one geometry."""
+
+__all__ = ["CHANNELS", "N_HEIGHT", "N_ALONG", "Profile", "FingerGeometry", "SIZED"]

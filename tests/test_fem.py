@@ -165,3 +165,35 @@ def test_unreachable_pressure_names_the_parameter():
     fixed = model.basis().get_dofs(facets=fm.base_facets).all()
     with pytest.raises(Unreachable, match="pressure must be <="):
         solve_path(model, fixed, [50e3], NewtonSettings(max_iterations=1, min_step=500.0))
+
+
+def test_blocked_tip_pushes_towards_the_bending_side_in_balance_with_the_base():
+    case = Case(pressures=(1e3, 2e3), quick=True, mesh_size=3e-3, blocked=True)
+    f1, f2 = (row["blocked_force_n"] for row in run(case, keep_fields=False)["rows"])
+    free = run(Case(pressures=(1e3,), quick=True, mesh_size=3e-3), keep_fields=False)["rows"][0]
+    assert free["tip_y_mm"] > 0 and f1 > 0  # the free tip moves to the bending side; held, it pushes there
+    assert f2 > f1  # more pressure, more force
+    # the pressure on closed cavities has no resultant: the base holds exactly what the tip support does
+    from softgrasp.fem import mesh as fmesh, solver
+    from softgrasp.fem.study import _build
+
+    fm = fmesh.mesh_finger(case.finger_geometry(), case.mesh_size)
+    model, fixed = _build(case, fm)
+    (x,), _ = solver.solve_path(model, fixed, [1e3], NewtonSettings(rtol=1e-8), scale_h=case.mesh_size)
+    R = model.residual(x, 1e3, tangent=False)[0]
+    base = model.basis().get_dofs(facets=fm.base_facets).all("u^2")
+    tip = model.basis().get_dofs(lambda X: X[0] > fm.geometry.length * (1 - 1e-9)).all("u^2")
+    assert R[base].sum() == pytest.approx(-R[tip].sum(), rel=1e-6)
+    assert R[tip].sum() * fm.geometry.width == pytest.approx(f1, rel=1e-3)
+
+
+def test_the_grasp_load_unbends_the_ventilated_finger_and_a_force_it_cannot_carry_is_named():
+    free = run(Case(pressures=(5e3,), quick=True, mesh_size=3e-3), keep_fields=False)
+    held = run(Case(pressures=(5e3,), quick=True, mesh_size=3e-3, grasp_force=0.01), keep_fields=False)
+    assert held["rows"][0]["reached"] and held["grasp_limit_n"] is None
+    assert 0 < held["rows"][0]["bending_angle_deg"] < free["rows"][0]["bending_angle_deg"]
+    assert [p for p, _ in held["steps"]][-1] == 5e3  # the force is ramped in at the ventilation pressure
+    with pytest.raises(ValueError, match="pressure must be one value"):
+        Case(pressures=(5e3, 10e3), grasp_force=1.0)
+    with pytest.raises(ValueError, match="grasp_load"):
+        Case(pressures=(5e3,), grasp_force=1.0, grasp_load="sideways")

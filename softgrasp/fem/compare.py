@@ -10,10 +10,10 @@
   carry the main discrepancy: the analytical section counts the roof and the walls
   as bending fibres continuous along the finger, while the slots between the
   chamber units cut them, so the finite-element finger is far softer.
-- :func:`sized_width`: the finger width (the one dimension a designer widens
-  first) at which the analytical finger's largest contact force on a sphere at
-  Table 2's contact reaches a target within the paper's 25-80 kPa; stated as
-  sized to the paper's reported capacity, not measured.
+- :func:`contact_capacity`: the analytical finger's largest contact force on a
+  sphere at Table 2's contact, for the default geometry or another one (e.g.
+  :data:`softgrasp.geometry.SIZED`, sized to the paper's reported capacity, not
+  measured).
 """
 
 from __future__ import annotations
@@ -78,24 +78,17 @@ def calibrate(fe_rows, channel: str = "step", material="paper", max_angle_deg: f
             "points": [(p / 1e3, a, b) for p, a, b in zip(P, th, fit)]}
 
 
-def contact_capacity(width: float | None = None, pressure=80e3, radius=0.027, alpha=math.radians(91.65),
-                     material="paper", channel="step") -> float:
-    """Largest contact force (N) of the analytical finger at ``pressure`` on a sphere (Table 2's contact)."""
-    geo = {} if width is None else {"width": float(width)}
-    m = finger.finger_model(material, channel, **geo)
-    P = min(float(pressure), m.max_pressure)
+def contact_capacity(pressure=80e3, radius=0.027, alpha=math.radians(91.65), material="paper", channel="step",
+                     **geometry) -> float:
+    """Largest contact force (N) of the analytical finger at ``pressure`` (Pa, at most its own limit) on a sphere.
+
+    ``radius`` (m) and ``alpha`` (rad): Table 2's contact on the 54 mm sphere by
+    default; ``geometry``: :class:`softgrasp.geometry.FingerGeometry` fields changed from
+    the defaults (e.g. ``**softgrasp.geometry.SIZED``).
+    """
+    m = finger.finger_model(material, channel, **geometry)
+    P = min(float(validate.nonnegative("pressure", pressure)), m.max_pressure)
     return float(m.contact_force(P, radius, alpha))
 
 
-def sized_width(force=2.8, pressure=80e3, radius=0.027, alpha=math.radians(91.65), material="paper") -> float:
-    """Width (m) at which :func:`contact_capacity` reaches ``force`` (N) at ``pressure`` (Pa)."""
-    F = float(validate.positive("force", force))
-    lo, hi = 0.01, 0.2
-    g = lambda w: contact_capacity(w, pressure, radius, alpha, material) - F  # noqa: E731
-    if g(hi) < 0:
-        raise ValueError(f"force must be <= {contact_capacity(hi, pressure, radius, alpha, material):.3g} N for "
-                         f"widths up to {hi * 1e3:g} mm, got {F:g}")
-    return float(optimize.brentq(g, lo, hi, xtol=1e-7))
-
-
-__all__ = ["analytical_rows", "calibrated_model", "calibrate", "contact_capacity", "sized_width"]
+__all__ = ["analytical_rows", "calibrated_model", "calibrate", "contact_capacity"]

@@ -267,4 +267,4 @@ def solve_path(model, fixed, pressures, settings: NewtonSettings = NewtonSetting
     return states, steps
 
 
-__all__ = ["NewtonSettings", "QUICK", "Unreachable", "Step", "newton", "solve_path"]
+__all__ = ["NewtonSettings", "QUICK", "Unreachable", "Step", "Reduced", "newton", "predict", "solve_path"]

@@ -34,14 +34,15 @@ in +y, as a point load in Abaqus (softgrasp's assumptions: the paper says only
 "the equivalent force 1 N is applied to the grasping surface"). If Newton finds no
 equilibrium beyond some force (a limit point: the finger gives way), the result's
 ``grasp_limit_n`` says how far it got. The blocked case (``blocked``)
-holds the tip face straight in y and reports ``blocked_force_n``, the force on
-that support times the finger's width (plane strain: forces per unit width).
+holds the tip face in y (free to slide along the finger) and reports
+``blocked_force_n``, the force on that support, positive towards the bending side,
+times the finger's width (plane strain: forces per unit width).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 
@@ -86,6 +87,7 @@ class Case:
     grasp_load: str = "follower"
     mullins_preconditioning: float = 0.0
     blocked: bool = False
+    feed_channel: float = 0.0
     geometry: tuple = ()  # (field, value) pairs changed from the default FingerGeometry
 
     def __post_init__(self):
@@ -120,6 +122,28 @@ class Case:
                 "bottom": [bottom.E, bottom.nu], "settings": asdict(self.settings())}
 
 
+def section_mesh(case: Case) -> fmesh.FingerMesh:
+    """The meshed section of ``case``."""
+    return fmesh.mesh_finger(case.finger_geometry(), case.mesh_size, case.fillet_radius, case.grasp_length,
+                             case.feed_channel)
+
+
+def linear_response(case: Case, pressure: float = 10.0) -> float:
+    """Largest displacement (m) of the linearised section at rest under ``pressure`` (Pa): one Newton step from zero.
+
+    A near-mechanism (the open-channel section) shows as a displacement orders of
+    magnitude above that of the closed-cell finger.
+    """
+    fm = section_mesh(case)
+    model, fixed = _build(case, fm)
+    fixed = np.union1d(fixed, model.inactive)
+    R, K, _ = model.residual(np.zeros(model.N), float(validate.positive("pressure", pressure)))
+    free = np.setdiff1d(np.arange(model.N), fixed)
+    x = np.zeros(model.N)
+    x[free] = solver.Reduced(K, free).solve(K, -R[free])
+    return float(np.max(np.linalg.norm(model.displacement(x), axis=0)))
+
+
 def tip_angle(fm: fmesh.FingerMesh, model: SectionModel, x) -> float:
     """Direction (rad) of the deformed tip face, bottom to top corner."""
     b, t = fm.tip_nodes
@@ -149,10 +173,15 @@ def _build(case: Case, fm, mullins=None, W_max=None):
 
 
 def blocked_force(fm, model, x) -> float:
-    """Force (N, over the finger's width) with which the tip face pushes on a support holding it straight."""
+    """Force (N, over the finger's width) with which the tip face pushes on a support holding it straight.
+
+    Positive towards the bending side (-y), as the analytical finger's blocked force.
+    At the held dofs the residual ``R = f_int - f_ext`` is the support's reaction on
+    the finger (+y when the finger pushes towards -y); the finger's push is its opposite.
+    """
     tip = model.basis().get_dofs(lambda X: X[0] > fm.geometry.length * (1 - 1e-9)).all("u^2")
-    R = model.residual(x, tangent=False)[0]  # internal forces only: the reaction at the held dofs
-    return float(-R[tip].sum()) * fm.geometry.width
+    R = model.residual(x, tangent=False)[0]  # internal forces only (no load acts on the tip face)
+    return float(R[tip].sum()) * fm.geometry.width
 
 
 def grasp_pressure(case: Case, geometry) -> float:
@@ -167,13 +196,14 @@ def _path(case, fm, model, fixed, pressures, progress):
                                       scale_h=case.mesh_size, monitor=monitor)
     if case.grasp_force <= 0:
         return states, steps
-    P = pressures[-1]
+    P, gp = pressures[-1], grasp_pressure(case, fm.geometry)
+    settings = replace(case.settings(), first_step=gp / 20, max_step=gp / 4, min_step=gp / 200)  # the force's scale
     try:
-        gs, gsteps = solver.solve_path(model, fixed, [grasp_pressure(case, fm.geometry)], case.settings(),
+        gs, gsteps = solver.solve_path(model, fixed, [gp], settings,
                                        x0=states[-1], progress=progress, scale_h=case.mesh_size, monitor=monitor,
                                        load=lambda s: (P, s), name="grasp pressure")
     except solver.Unreachable as exc:  # the grasp load not reached: the limit as a fraction of the force
-        frac = exc.limit / grasp_pressure(case, fm.geometry)
+        frac = exc.limit / gp
         raise solver.Unreachable.at(P, states[:-1], steps, f"grasp_force must be <= {frac * case.grasp_force:.3g} N "
                                     f"at {P / 1e3:g} kPa for this finger and mesh, got {case.grasp_force:g} N",
                                     grasp_limit_n=frac * case.grasp_force) from exc
@@ -190,7 +220,7 @@ def run(case: Case, progress: bool = False, keep_fields: bool = True) -> dict:
     """
     from tqdm.auto import tqdm
 
-    fm = fmesh.mesh_finger(case.finger_geometry(), case.mesh_size, case.fillet_radius, case.grasp_length)
+    fm = section_mesh(case)
     model, fixed = _build(case, fm)
     total = (case.mullins_preconditioning + case.pressures[-1]) / 1e3
     if case.grasp_force > 0:
@@ -241,5 +271,5 @@ def run(case: Case, progress: bool = False, keep_fields: bool = True) -> dict:
             "fields": fields, "limit_pa": limit, "grasp_limit_n": extra.get("grasp_limit_n")}
 
 
-__all__ = ["PAPER_PRESSURES", "QUICK_MESH", "PRESSURE_LIMIT", "STRESS_QUANTILE", "Case", "run", "tip_angle",
-           "stress_measures"]
+__all__ = ["PAPER_PRESSURES", "QUICK_MESH", "PRESSURE_LIMIT", "STRESS_QUANTILE", "Case", "run", "section_mesh",
+           "linear_response", "tip_angle", "stress_measures"]

@@ -21,7 +21,7 @@ import math
 
 import numpy as np
 
-from softgrasp import grasp, paper, validate
+from softgrasp import geometry, grasp, paper, validate
 from softgrasp.rig import executor as ex
 from softgrasp.rig.hand import Hand, Sphere, same_volume_shapes
 from softgrasp.rig.holding import holding_pressure
@@ -40,16 +40,8 @@ With no tilt the straight fingers clear the 54 mm sphere by only 1.4 mm and any 
 offset larger than that collides; 5 deg opens the hand by about 9 mm at the tips."""
 
 
-SIZED_GEOMETRY = {"width": 0.040, "height": 0.024, "chamber_height": 0.017}
-"""A stronger finger (FingerGeometry fields, m), **sized, not measured**: 40 mm wide, 24 mm tall, 17 mm chambers.
-
-Chosen so that at Table 2's contacts (with :data:`MOUNT_ANGLE`) it reaches about 3.5 N
-within 100 kPa, enough for the paper's 600 g at mu = 0.5 near the paper's top pressure of
-80 kPa. The default finger (20 x 18 mm) reaches about 0.84 N there and holds only up to about
-150 g."""
-
 FINGERS = ("default", "sized", "calibrated")
-"""Finger choices of the experiments: softgrasp's default finger, the sized one above, or the
+"""Finger choices of the experiments: softgrasp's default finger, the sized one (:data:`softgrasp.geometry.SIZED`), or the
 default finger calibrated to the finite-element finger (:func:`softgrasp.fem.compare.calibrate`)."""
 
 
@@ -73,7 +65,7 @@ def make_finger(name: str = "default", material="paper", stiffness_factor: float
         return compare.calibrated_model(stiffness_factor, "step", material)
     if stiffness_factor is not None:
         raise ValueError(f"stiffness_factor applies to the calibrated finger only, got it for {name!r}")
-    return finger_mod.finger_model(material, **(SIZED_GEOMETRY if name == "sized" else {}))
+    return finger_mod.finger_model(material, **(geometry.SIZED if name == "sized" else {}))
 
 
 def table2_angles():

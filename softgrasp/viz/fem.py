@@ -25,16 +25,17 @@ def _section_frame(ax, title):
     return ax
 
 
-def profile(geometry, fillet_radius=None, title=None, ax=None):
+def profile(geometry, fillet_radius=None, title=None, ax=None, feed_channel=0.0):
     """The finger's longitudinal section (the stand-in for Fig. 1b-c): body, chambers, bottom layer (mm).
 
-    ``fillet_radius`` (m): the fillets as meshed (default :data:`softgrasp.fem.mesh.FILLET_RADIUS`).
+    ``fillet_radius`` (m): the fillets as meshed (default :data:`softgrasp.fem.mesh.FILLET_RADIUS`);
+    ``feed_channel`` (m): the height of an open channel joining the chambers (0: closed cells).
     """
     from softgrasp.fem import mesh as fmesh  # scikit-fem and Triangle load only when a section is drawn
 
     ax = axes(ax, figsize=(10, 2.5))
     r = fmesh.FILLET_RADIUS if fillet_radius is None else fillet_radius
-    fm = fmesh.mesh_finger(geometry, 2e-3, r)
+    fm = fmesh.mesh_finger(geometry, 2e-3, r, feed_channel=feed_channel)
     body, cavities = fm.polygons
     ax.fill(*(body.T * 1e3), color="0.85", lw=0.8, ec="0.3")
     for c in cavities:
