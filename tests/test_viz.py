@@ -188,7 +188,7 @@ def test_every_drawing_function_follows_the_ax_convention(module):
     """``ax`` is a keyword defaulting to ``None`` after the data (the convention of softgrasp.viz)."""
     import inspect
 
-    not_drawings = {"fingers_to_contacts", "valid_pressures"}  # computations for the drawings
+    not_drawings = {"fingers_to_contacts", "valid_pressures", "stress_scale"}  # computations for the drawings
     drawings = [name for name in module.__all__ if callable(getattr(module, name)) and name not in not_drawings]
     assert drawings
     for name in drawings:
@@ -250,3 +250,10 @@ def test_rig_block_diagram_names_every_component():
     texts = " ".join(" ".join(t.get_text().split()) for t in ax.texts)
     for _name, _group, what in structure["nodes"]:
         assert " ".join(what.split()) in texts  # every component of the simulator, by what it is
+
+
+def test_fem_stress_scale_ignores_the_stiff_layer():
+    silicone = np.linspace(0.0, 1e6, 101)
+    result = {"mesh": {"n_silicone": 101}, "fields": [{"von_mises": np.concatenate([silicone, [5e7, 6e7]])}]}
+    assert viz.fem.stress_scale([result]) == pytest.approx(0.99)  # MPa, the silicone's 99th percentile
+    assert viz.fem.stress_scale([result, {"mesh": {}, "fields": []}]) == pytest.approx(0.99)  # unreached: skipped

@@ -60,6 +60,17 @@ def deformed(result, index=0, vmax=None, cmap="viridis", title=None, ax=None):
     return _section_frame(ax, title)
 
 
+def stress_scale(results, index=0, quantile=0.99) -> float:
+    """A common top (MPa) of the colour scale of :func:`deformed` drawings of several ``results``.
+
+    The largest ``quantile`` of the silicone's element stresses over ``result["fields"][index]``
+    (the stiff bottom layer, an order of magnitude above, would wash the silicone out).
+    """
+    tops = [float(np.quantile(np.asarray(r["fields"][index]["von_mises"])[: r["mesh"].get("n_silicone")], quantile))
+            for r in results if len(r["fields"]) > index]
+    return max(tops, default=1e6) / 1e6
+
+
 def curves(results, key, ylabel, analytical=None, style="-o", ax=None):
     """``key`` of every reached row against pressure, one line per channel (``analytical``: dashed lines)."""
     ax = axes(ax)
@@ -80,4 +91,4 @@ def curves(results, key, ylabel, analytical=None, style="-o", ax=None):
     return ax
 
 
-__all__ = ["COLOURS", "profile", "deformed", "curves"]
+__all__ = ["COLOURS", "profile", "deformed", "stress_scale", "curves"]
