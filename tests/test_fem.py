@@ -168,11 +168,12 @@ def test_unreachable_pressure_names_the_parameter():
 
 
 def test_blocked_tip_pushes_towards_the_bending_side_in_balance_with_the_base():
-    case = Case(pressures=(1e3, 2e3), quick=True, mesh_size=3e-3, blocked=True)
-    f1, f2 = (row["blocked_force_n"] for row in run(case, keep_fields=False)["rows"])
+    case = Case(pressures=(50.0, 100.0, 1e3), quick=True, mesh_size=3e-3, blocked=True)
+    f_a, f_b, f1 = (row["blocked_force_n"] for row in run(case, keep_fields=False)["rows"])
     free = run(Case(pressures=(1e3,), quick=True, mesh_size=3e-3), keep_fields=False)["rows"][0]
     assert free["tip_y_mm"] > 0 and f1 > 0  # the free tip moves to the bending side; held, it pushes there
-    assert f2 > f1  # more pressure, more force
+    assert f_b / f_a == pytest.approx(2.0, rel=0.01)  # linear at small pressure
+    assert f1 < 10 * f_b  # softening beyond: the held finger's S-shape grows (it buckles near 23 kPa)
     # the pressure on closed cavities has no resultant: the base holds exactly what the tip support does
     from softgrasp.fem import mesh as fmesh, solver
     from softgrasp.fem.study import _build
