@@ -86,17 +86,23 @@ def test_block_in_plane_strain_tension_matches_yeoh_planar_nominal_stress(stretc
     assert force / b == pytest.approx(float(YEOH.nominal_stress(stretch, "planar")), rel=2e-3)
 
 
-def test_follower_pressure_on_a_thick_cylinder_matches_lame():
-    ra, rb, n = 0.01, 0.02, 48
+def _quarter_ring(ra, rb, n, area, **model_kwargs):
+    """A quarter of a thick ring (radii ``ra`` < ``rb``, m), pressurised inside, on symmetry rollers: model, fixed dofs."""
     th = np.linspace(0, np.pi / 2, n + 1)
     poly = np.vstack([np.column_stack([rb * np.cos(th), rb * np.sin(th)]),
                       np.column_stack([ra * np.cos(th[::-1]), ra * np.sin(th[::-1])])])
-    mesh = _mesh(poly, 2e-6)
+    mesh = _mesh(poly, area)
     bf = mesh.boundary_facets()
     inner = bf[np.hypot(*mesh.p[:, mesh.facets[:, bf]].mean(axis=1)) < 1.01 * ra]
     model = SectionModel(mesh, np.arange(mesh.t.shape[1]), pressure_facets=inner, silicone_material=YEOH,
-                         bulk_ratio=100.0)
-    fixed = _fix(model, lambda X: X[0] < 1e-12, lambda X: X[1] < 1e-12)
+                         **model_kwargs)
+    return model, _fix(model, lambda X: X[0] < 1e-12, lambda X: X[1] < 1e-12)
+
+
+def test_follower_pressure_on_a_thick_cylinder_matches_lame():
+    ra, rb = 0.01, 0.02
+    model, fixed = _quarter_ring(ra, rb, 48, 2e-6, bulk_ratio=100.0)
+    mesh = model.mesh
     x, P = np.zeros(model.N), 200.0  # small strain: 0.2 kPa on mu = 0.22 MPa
     assert newton(model, x, fixed, P)[0]
     U, X = model.displacement(x), mesh.p
@@ -110,15 +116,7 @@ def test_follower_pressure_on_a_thick_cylinder_matches_lame():
 
 
 def test_newton_converges_quadratically_near_the_solution():
-    ra, rb, n = 0.01, 0.02, 24
-    th = np.linspace(0, np.pi / 2, n + 1)
-    poly = np.vstack([np.column_stack([rb * np.cos(th), rb * np.sin(th)]),
-                      np.column_stack([ra * np.cos(th[::-1]), ra * np.sin(th[::-1])])])
-    mesh = _mesh(poly, 4e-6)
-    bf = mesh.boundary_facets()
-    inner = bf[np.hypot(*mesh.p[:, mesh.facets[:, bf]].mean(axis=1)) < 1.01 * ra]
-    model = SectionModel(mesh, np.arange(mesh.t.shape[1]), pressure_facets=inner, silicone_material=YEOH)
-    fixed = _fix(model, lambda X: X[0] < 1e-12, lambda X: X[1] < 1e-12)
+    model, fixed = _quarter_ring(0.01, 0.02, 24, 4e-6)
     x = np.zeros(model.N)
     ok, it, hist = newton(model, x, fixed, 40e3, settings=NewtonSettings(rtol=1e-13, max_iterations=20))
     assert ok and it >= 3

@@ -6,9 +6,9 @@ import pytest
 from softgrasp.fem import solver
 from softgrasp.fem.mesh import WEB, FingerGeometry, mesh_finger, open_cavity
 from softgrasp.fem.model import SectionModel
+from softgrasp.fem.study import QUICK_MESH  # the channel study's quick element size (m)
 from softgrasp.geometry import Profile
 
-QUICK_MESH = 2e-3  # the channel study's quick element size (m)
 CHANNEL = 1e-3  # feed channel height (m)
 
 
