@@ -21,6 +21,19 @@ from scipy.optimize import linprog
 
 SOLVED = ("Solved",)
 INFEASIBLE = ("PrimalInfeasible", "AlmostPrimalInfeasible")
+ANSWERED = SOLVED + INFEASIBLE + ("AlmostSolved",)
+"""Clarabel's statuses that answer the question (the caller judges ``AlmostSolved`` by its residual)."""
+
+RETRIES = ({"tol": 1e-10}, {"tol": 1e-10, "equilibrate": False}, {"tol": None, "equilibrate": False})
+"""The settings :func:`solve_socp` tries in turn until Clarabel answers: its 1e-10 tolerances; the same
+without Ruiz equilibration (which can make a problem whose feasible set is nearly one point, a grasp
+that holds only at the very top of its pressure range, numerically singular: Clarabel then stops with
+``NumericalError``); and Clarabel's default tolerances without it. The first answer is taken, so a
+problem solved at the first try gives exactly the numbers it gave before the retries existed. Where the
+settings disagree, the problem lies within the tolerances of the edge of feasibility (the case that
+showed it: a grasp whose least holding pressure is within 1e-8 of the rig's top pressure, infeasible
+at 1e-10 without equilibration and solved at the defaults), so either answer is right to that
+tolerance."""
 
 
 class SolverError(RuntimeError):
@@ -99,10 +112,14 @@ def solve_socp(Geq, mu, w, offset, slope, equal=False, s_max=math.inf):
     cones = [clarabel.ZeroConeT(r + n if equal else r),
              clarabel.NonnegativeConeT((1 if equal else n + 1) + bounded)]
     cones += [clarabel.SecondOrderConeT(3)] * n
-    return solve_clarabel(q, A, b, cones, tol=1e-10)
+    for settings in RETRIES:  # until Clarabel answers (see RETRIES)
+        status, x = solve_clarabel(q, A, b, cones, **settings)
+        if status in ANSWERED:
+            break
+    return status, x
 
 
-def solve_clarabel(q, A, b, cones, tol=None):
+def solve_clarabel(q, A, b, cones, tol=None, equilibrate=True):
     """min q.x subject to b - A x in ``cones`` (no quadratic term), by Clarabel.
 
     Parameters
@@ -117,6 +134,8 @@ def solve_clarabel(q, A, b, cones, tol=None):
         Clarabel cones, in the order of the rows.
     tol : float, optional
         Feasibility and gap tolerances (``None``: Clarabel's defaults).
+    equilibrate : bool
+        Clarabel's Ruiz equilibration of the data (its default: on).
 
     Returns
     -------
@@ -127,6 +146,7 @@ def solve_clarabel(q, A, b, cones, tol=None):
     settings.verbose = False
     if tol is not None:
         settings.tol_feas = settings.tol_gap_abs = settings.tol_gap_rel = tol
+    settings.equilibrate_enable = bool(equilibrate)
     nv = len(q)
     solver = clarabel.DefaultSolver(sparse.csc_matrix((nv, nv)), q, sparse.csc_matrix(A), b, cones, settings)
     sol = solver.solve()
@@ -255,5 +275,5 @@ def _refine(x, A_eq, b_eq, A_ub, bounds, tol=1e-7):
 
 
 
-__all__ = ["SOLVED", "INFEASIBLE", "SolverError", "cone_facets", "solve_socp", "solve_clarabel", "independent_rows",
+__all__ = ["SOLVED", "INFEASIBLE", "ANSWERED", "RETRIES", "SolverError", "cone_facets", "solve_socp", "solve_clarabel", "independent_rows",
            "solve_lp"]

@@ -247,15 +247,18 @@ def summary(trials: list) -> list[dict]:
     -------
     list of dict
         Per mass: mass (g), mean and sample sd (``ddof=1``; 0 for one held trial) of the recorded
-        pressure (kPa), fraction of trials held.
+        pressure (kPa), fraction of trials held, and ``solver_failures``: trials whose cone program
+        gave no answer, counted apart (neither held nor not held; ``held_fraction`` is over the others).
     """
     masses = trials[0]["masses"]
     rows = []
     for j, m in enumerate(masses):
         v = np.array([t["recorded"][j] for t in trials if t["recorded"][j] is not None], dtype=float)
+        failed = sum(bool((t.get("solver_failed") or [False] * len(masses))[j]) for t in trials)
+        decided = len(trials) - failed
         rows.append({"mass_g": m * 1e3, "mean_kpa": float(v.mean() / 1e3) if len(v) else None,
                      "sd_kpa": float(v.std(ddof=1) / 1e3) if len(v) > 1 else (0.0 if len(v) else None),
-                     "held_fraction": len(v) / len(trials)})
+                     "held_fraction": len(v) / decided if decided else None, "solver_failures": failed})
     return rows
 
 
@@ -272,7 +275,8 @@ def table(results: dict) -> dict:
     dict
         ``rows`` (per mass: ``mass_g``, ``{optimal,random}_{mean,sd}_kpa``, ``held_fraction_{optimal,random}``),
         ``mean_reduction_pct`` (the mean of ``100 (random - optimal) / random`` over the masses where
-        both positions held; ``None`` if none) and ``masses_compared`` (how many masses it takes).
+        both positions held; ``None`` if none), ``masses_compared`` (how many masses it takes) and
+        ``solver_failures`` (trials and masses without a solver's answer, counted apart; see :func:`summary`).
     """
     opt, rnd = summary(results["optimal"]), summary(results["random"])
     rows, red = [], []
@@ -283,7 +287,8 @@ def table(results: dict) -> dict:
         if o["mean_kpa"] is not None and r["mean_kpa"] is not None:
             red.append(100.0 * (r["mean_kpa"] - o["mean_kpa"]) / r["mean_kpa"])
     return {"rows": rows, "mean_reduction_pct": float(np.mean(red)) if red else None,
-            "masses_compared": len(red)}
+            "masses_compared": len(red),
+            "solver_failures": sum(x["solver_failures"] for x in opt + rnd)}
 
 
 def fig15b(finger, masses, trials: int, seed: int, protocol: Protocol | None = None, pool=None,

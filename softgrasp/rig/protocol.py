@@ -31,6 +31,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from softgrasp import paper, validate
+from softgrasp.grasp.conic import SolverError
 from softgrasp.rig import hand as hand_mod
 from softgrasp.rig.pneumatics import Sensor
 
@@ -327,7 +328,10 @@ def run_trial(setup: Setup, position: str, masses, seed: int, trial: int) -> dic
     dict
         ``position``, ``trial``, ``masses`` (kg, sorted), ``pose`` (``[x, y, z]`` in m, yaw in
         rad), ``fingers_touching``, ``mu`` (per finger), ``recorded`` (the sensors' mean at the
-        set pressure reached, Pa) and ``exact`` (the holding pressure, Pa), ``None`` where not held.
+        set pressure reached, Pa) and ``exact`` (the holding pressure, Pa), ``None`` where not held,
+        and ``solver_failed`` (per mass: the cone program stopped without an answer after its retries,
+        :data:`softgrasp.grasp.conic.RETRIES`; then ``recorded`` is ``None`` too, and the trial counts
+        neither as held nor as not held).
 
     Raises
     ------
@@ -348,9 +352,14 @@ def run_trial(setup: Setup, position: str, masses, seed: int, trial: int) -> dic
     mu = np.clip(rng.normal(pr.mu, pr.mu_sd, nf) if pr.mu_sd else np.full(nf, pr.mu), pr.mu_min, MU_MAX)
     centre = [pose.x, pose.y, pose.z]
     recorded, exact = [], []
+    failed = []
     for m in np.sort(np.asarray(masses, dtype=float)):
-        h = c.holding_pressure(centre, m, mu, setup.p_max)
-        if not h.held:
+        try:
+            h = c.holding_pressure(centre, m, mu, setup.p_max)
+        except SolverError:  # neither held nor not held: counted apart, never as a failure to hold
+            h = None
+        failed.append(h is None)
+        if h is None or not h.held:
             recorded.append(None)
             exact.append(None)
             continue
@@ -360,7 +369,8 @@ def run_trial(setup: Setup, position: str, masses, seed: int, trial: int) -> dic
         exact.append(h.pressure)
     return {"position": position, "trial": int(trial), "masses": np.sort(np.asarray(masses, dtype=float)).tolist(),
             "pose": [pose.x, pose.y, pose.z, pose.yaw],
-            "fingers_touching": int(np.sum(c.touched)), "mu": mu.tolist(), "recorded": recorded, "exact": exact}
+            "fingers_touching": int(np.sum(c.touched)), "mu": mu.tolist(), "recorded": recorded, "exact": exact,
+            "solver_failed": failed}
 
 
 __all__ = ["POSITIONS", "MU_MAX", "RandomPose", "RandomContacts", "Protocol", "Setup", "trial_rng", "place",

@@ -34,6 +34,11 @@ COMPARED = ("optimal", "random")
 def pressures(trials: list) -> np.ndarray:
     """Recorded pressures (Pa) of a list of trial dicts, ``(trials, masses)``, NaN where not held.
 
+    ``inf`` where the cone program gave no answer (``solver_failed``, absent: none failed, as in a
+    measured trial): such a trial is counted
+    apart, in neither mean of :func:`reduction_of` (a mean takes finite values; a failure at the
+    limit replaces NaN only) and not in :func:`held_fractions`.
+
     Parameters
     ----------
     trials : list of dict
@@ -50,7 +55,9 @@ def pressures(trials: list) -> np.ndarray:
     """
     if not trials:
         raise ValueError("trials must hold at least one trial")
-    return np.array([[np.nan if v is None else v for v in t["recorded"]] for t in trials], dtype=float)
+    return np.array([[np.inf if bad else np.nan if v is None else v
+                      for v, bad in zip(t["recorded"], t.get("solver_failed") or [False] * len(t["recorded"]))]
+                     for t in trials], dtype=float)
 
 
 def pool(runs) -> dict:
@@ -71,7 +78,7 @@ def pool(runs) -> dict:
 
 
 def reduction_of(optimal, random, limit: float | None = None) -> np.ndarray:
-    """The mean reduction (%) of pressure arrays ``(..., trials, masses)`` (NaN: not held).
+    """The mean reduction (%) of pressure arrays ``(..., trials, masses)`` (NaN: not held; inf: no answer).
 
     Per mass the mean over the trials that held (``limit``: failures counted at ``limit``
     Pa instead), the reduction ``100 (r - o) / r`` where both positions have a value, and
@@ -96,7 +103,7 @@ def reduction_of(optimal, random, limit: float | None = None) -> np.ndarray:
 
     def mean(a):
         n = np.sum(np.isfinite(a), axis=-2)
-        return np.where(n > 0, np.nansum(a, axis=-2) / np.maximum(n, 1), np.nan)
+        return np.where(n > 0, np.sum(np.where(np.isfinite(a), a, 0.0), axis=-2) / np.maximum(n, 1), np.nan)
 
     mo, mr = mean(o), mean(r)
     per_mass = 100.0 * (mr - mo) / mr
@@ -166,7 +173,11 @@ def held_fractions(results: dict) -> dict:
     -------
     dict of str to list of float
     """
-    return {p: np.mean(np.isfinite(pressures(results[p])), axis=0).tolist() for p in COMPARED}
+    def fraction(a):
+        decided = np.sum(~np.isinf(a), axis=0)
+        return [float(h / d) if d else None for h, d in zip(np.sum(np.isfinite(a), axis=0), decided)]
+
+    return {p: fraction(pressures(results[p])) for p in COMPARED}
 
 
 def censored_reduction(results: dict, p_max: float) -> dict:

@@ -26,7 +26,7 @@ import numpy as np
 from softgrasp import fingerprint, paper, store, validate
 from softgrasp.finger import geometry, material, presets
 from softgrasp.finger import model as finger_mod
-from softgrasp.grasp import hold
+from softgrasp.grasp import conic, hold, matrix
 from softgrasp.rig import experiments as exp
 from softgrasp.rig import hand, pneumatics, protocol
 from softgrasp.rig.pneumatics import Sensor
@@ -76,7 +76,7 @@ NAMES = tuple(f.name for f in FACTORS)
 OUTPUTS = ("mean_reduction_pct", "mean_reduction_censored_pct")
 """The two outputs of :func:`reduction`: held-only, and failures counted at the pressure limit (%)."""
 
-MODULES = (finger_mod, geometry, material, presets, exp, hand, hold, pneumatics, protocol, red)
+MODULES = (finger_mod, geometry, material, presets, exp, hand, hold, conic, matrix, pneumatics, protocol, red)
 """The modules whose source a result of :func:`reduction` depends on (the cache key of a study)."""
 
 
@@ -135,15 +135,25 @@ def reduction(x: dict, masses, trials: int, seed: int) -> tuple[float, float]:
     -------
     tuple of float
     """
+    held, censored, _ = _outcome(x, masses, trials, seed)
+    return held, censored
+
+
+def _outcome(x: dict, masses, trials: int, seed: int) -> tuple[float, float, int]:
+    """:func:`reduction`'s two values and the trials' solver failures (counted apart, in neither)."""
     setup = setup_for(x)
     res = exp.run(setup, masses, trials, seed)
-    held = exp.table(res)["mean_reduction_pct"]
+    tab = exp.table(res)
+    held = tab["mean_reduction_pct"]
     return (np.nan if held is None else float(held),
-            float(red.censored_reduction(res, setup.p_max)["mean_reduction_censored_pct"]))
+            float(red.censored_reduction(res, setup.p_max)["mean_reduction_censored_pct"]), tab["solver_failures"])
 
 
 def reduction_rows(rows, masses, trials: int, seed: int) -> np.ndarray:
-    """:func:`reduction` for every row of ``rows`` (columns in :data:`FACTORS`' order): ``(len(rows), 2)``.
+    """:func:`reduction` for every row of ``rows`` (columns in :data:`FACTORS`' order), and its solver failures.
+
+    The third column counts the trial masses whose cone program gave no answer after its
+    retries (:data:`softgrasp.grasp.conic.RETRIES`); they are in neither mean.
 
     Parameters
     ----------
@@ -156,9 +166,10 @@ def reduction_rows(rows, masses, trials: int, seed: int) -> np.ndarray:
 
     Returns
     -------
-    ndarray, shape (m, 2)
+    ndarray, shape (m, 3)
+        Held-only and censored reduction (%), solver failures.
     """
-    return np.array([reduction(dict(zip(NAMES, r)), masses, trials, seed) for r in np.atleast_2d(rows)])
+    return np.array([_outcome(dict(zip(NAMES, r)), masses, trials, seed) for r in np.atleast_2d(rows)], dtype=float)
 
 
 SETTINGS = {"full": {"samples": 256, "trials": 20}, "quick": {"samples": 8, "trials": 3}}
@@ -220,7 +231,9 @@ def study(samples: int, seed: int, trials: int, masses=MASSES, pool=None, progre
     Returns
     -------
     dict
-        :func:`softgrasp.studies.sobol.study`'s result plus ``seconds``, ``trials``, ``masses_kg`` and ``cached``.
+        :func:`softgrasp.studies.sobol.study`'s result plus ``seconds``, ``trials``, ``masses_kg``,
+        ``solver_failures`` (trial masses without a solver's answer over the whole design, counted apart)
+        and ``cached``.
 
     Raises
     ------
@@ -234,9 +247,11 @@ def study(samples: int, seed: int, trials: int, masses=MASSES, pool=None, progre
 
     def compute():
         t0 = time.perf_counter()
-        out = sobol.study(reduction_rows, FACTORS, samples, seed, pool, (masses, trials, seed), OUTPUTS,
-                          block=8, progress=progress)
-        return out | {"seconds": time.perf_counter() - t0, "trials": trials, "masses_kg": list(masses)}
+        Y = sobol.evaluate(reduction_rows, sobol.sample(FACTORS, samples, seed), pool, (masses, trials, seed),
+                           block=8, progress=progress)
+        out = sobol.summarise(FACTORS, samples, seed, Y[:, :len(OUTPUTS)], OUTPUTS)
+        return out | {"seconds": time.perf_counter() - t0, "trials": trials, "masses_kg": list(masses),
+                      "solver_failures": int(Y[:, len(OUTPUTS)].sum())}
 
     folder = paper.generated_dir() if cache_dir == "generated" else cache_dir
     out, hit = store.cached(folder, "sobol-rig", cache_inputs(samples, seed, trials, masses), compute, use_cache)

@@ -8,8 +8,10 @@ import pytest
 from softgrasp import paper, parallel, validate
 from softgrasp.finger.model import finger_model
 from softgrasp.grasp import force, hold
+from softgrasp.grasp.conic import SolverError
 from softgrasp.rig import control, experiments, hand, pneumatics, protocol
 from softgrasp.rig.system import Rig
+from softgrasp.studies import reduction as red
 
 A = 0.054
 ALPHA = math.radians(91.65)
@@ -125,6 +127,37 @@ def test_a_mass_no_pressure_holds_is_not_held(weak):
     assert trial["recorded"][0] is not None and trial["recorded"][1] is None
     row = experiments.table(experiments.run(s, [2.0], 2, 0))["rows"][0]
     assert row["optimal_mean_kpa"] is None and row["held_fraction_optimal"] == 0.0
+
+
+def test_a_solver_without_an_answer_is_counted_apart_never_as_not_held(sized, monkeypatch):
+    """A cone program that stops without an answer: neither held nor not held, in no mean, counted."""
+    s = experiments.sphere_setup(sized)
+    masses = [0.1, 0.3, 0.6]
+    base = experiments.run(s, masses, 4, 2)
+    real = hand.Contacts.holding_pressure
+
+    def flaky(self, centre, mass, mu, p_max):
+        if mass == 0.3 and self.point[0, 0] > -1.0:  # every trial at 300 g
+            raise SolverError("Clarabel (second-order cone program) failed: NumericalError")
+        return real(self, centre, mass, mu, p_max)
+
+    monkeypatch.setattr(hand.Contacts, "holding_pressure", flaky)
+    res = experiments.run(s, masses, 4, 2)
+    for position in ("optimal", "random"):
+        for t, b in zip(res[position], base[position]):
+            assert t["solver_failed"] == [False, True, False]
+            assert t["recorded"][1] is None and t["recorded"][0] == b["recorded"][0]
+    tab = experiments.table(res)
+    assert tab["solver_failures"] == 8
+    assert tab["rows"][1]["held_fraction_optimal"] is None and tab["rows"][1]["optimal_mean_kpa"] is None
+    assert tab["rows"][0] == {**experiments.table(base)["rows"][0]}
+    # not counted at the limit either: the censored mean is over the other two masses only
+    cens = red.censored_reduction(res, s.p_max)
+    o, r = red.pressures(res["optimal"]), red.pressures(res["random"])
+    keep = [0, 2]
+    assert cens["mean_reduction_censored_pct"] == pytest.approx(
+        float(red.reduction_of(o[:, keep], r[:, keep], s.p_max)), rel=1e-12)
+    assert cens["held_fraction_optimal"][1] is None
 
 
 def test_recorded_minimum_pressure_rises_with_mass(sized):
