@@ -58,7 +58,7 @@ A house grouped by concept; dependencies flow one way, from the foundations up
   and tables :mod:`softgrasp.viz.grasp_tables`,
   :mod:`softgrasp.viz.finger_tables`, :mod:`softgrasp.viz.rig_tables`
 - :mod:`softgrasp.explore` the grasp explorer: :mod:`softgrasp.explore.model`,
-  :mod:`softgrasp.explore.widgets`, :mod:`softgrasp.explore.static`
+  :mod:`softgrasp.explore.view` (the kept 3D view), :mod:`softgrasp.explore.widgets`, :mod:`softgrasp.explore.static`
 - :mod:`softgrasp.book` the book's machinery: :mod:`softgrasp.book.chapter`,
   :mod:`softgrasp.book.runner`, :mod:`softgrasp.book.results`, :mod:`softgrasp.book.findings`,
   :mod:`softgrasp.book.scorecard`

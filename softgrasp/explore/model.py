@@ -9,21 +9,16 @@ holds; :func:`optimise` moves a grasp to the GA's eta optimum. The live page
 
 from __future__ import annotations
 
-import io
 import math
 from dataclasses import dataclass, field, replace
 
 import numpy as np
-
-import matplotlib
-import matplotlib.pyplot as plt
 
 from softgrasp import paper, validate
 from softgrasp.finger.geometry import SIZED
 from softgrasp.finger.model import FingerModel, finger_model
 from softgrasp.grasp import force, ga, inputs, matrix, quality
 from softgrasp.rig.experiments import SHAPES
-from softgrasp.viz import grasp as draw
 
 LAYOUTS = ("symmetric", "free")
 EPSILON_NORMS = ("l1", "l1+linf")
@@ -276,34 +271,6 @@ def optimise(settings: Settings, seed: int = 1, on_generation=None, **overrides)
     return replace(settings, layout="free", alpha=tuple(res.alpha), beta=tuple(beta))
 
 
-def figure_png(outcome: Outcome, radius: float, dpi: int = 72) -> bytes:
-    """The 3D view (sphere, contacts, constant-curvature fingers) as PNG bytes.
-
-    Parameters
-    ----------
-    outcome : Outcome
-        What :func:`evaluate` found.
-    radius : float
-        Sphere radius (m).
-    dpi : int
-        Resolution.
-
-    Returns
-    -------
-    bytes
-        The PNG; empty when the outcome is a refusal.
-    """
-    if outcome.message:
-        return b""
-    matplotlib.use("Agg", force=False)
-    ax = draw.grasp_3d(outcome.alpha, outcome.beta, radius)
-    ax.set_title(f"eta = {outcome.eta:.3g} m$^3$")
-    buf = io.BytesIO()
-    ax.figure.savefig(buf, format="png", dpi=dpi)
-    plt.close(ax.figure)
-    return buf.getvalue()
-
-
 def summary_html(outcome: Outcome) -> str:
     """The outputs as a small HTML table in the paper's units (N, kPa), each value in an element with an id.
 
@@ -345,4 +312,4 @@ def _esc(text: str) -> str:
 
 
 __all__ = ["LAYOUTS", "Settings", "Outcome", "symmetric_layout", "default_finger", "finger_pressures",
-           "evaluate", "optimise", "figure_png", "summary_html"]
+           "evaluate", "optimise", "summary_html"]

@@ -2,8 +2,8 @@
 
 The page of the chapter ``explore_grasp`` and of ``softgrasp explore`` (served by Voila). Units at
 this edge are the paper's: degrees, mm, g. Every control change calls :meth:`Explorer.update`,
-which converts to SI, runs :func:`softgrasp.explore.model.evaluate` and redraws (about 0.1 s,
-most of it the 3D drawing); an invalid combination shows its one-line message in the page. The
+which converts to SI, runs :func:`softgrasp.explore.model.evaluate` and redraws the 3D view
+(:class:`softgrasp.explore.view.GraspView`: only the contacts and fingers change); an invalid combination shows its one-line message in the page. The
 "optimise" button runs :func:`softgrasp.grasp.ga.optimize` (objective ``eta``, the contacts below
 the equator, where the fingers reach) with a progress bar and moves the controls to the optimum.
 Tests set a control's ``value`` and read :attr:`Explorer.outcome` or the page's HTML; each widget
@@ -21,6 +21,7 @@ from IPython.display import display
 
 from softgrasp import validate
 from softgrasp.explore import model as explore
+from softgrasp.explore.view import GraspView
 from softgrasp.grasp import matrix
 
 _DEG = math.pi / 180.0
@@ -40,6 +41,7 @@ class Explorer:
     def __init__(self, settings: explore.Settings | None = None, seed: int = 1):
         s = settings or explore.Settings()
         self.outcome = explore.Outcome()
+        self.view3d = GraspView()
         self._hold = False
         n = s.fingers
         self.fingers = w.IntSlider(value=n, min=validate.RANGES["fingers"].lo, max=validate.RANGES["fingers"].hi, description="fingers",
@@ -146,7 +148,7 @@ class Explorer:
         else:
             self.outcome = explore.evaluate(settings)
         self.summary.value = explore.summary_html(self.outcome)
-        png = explore.figure_png(self.outcome, self.radius.value * 1e-3)
+        png = self.view3d.png(self.outcome, self.radius.value * 1e-3)
         self.view.value = png
         self.view.layout.display = None if png else "none"
         return self.outcome

@@ -246,9 +246,8 @@ def summary(trials: list) -> list[dict]:
     Returns
     -------
     list of dict
-        Per mass: mass (g), mean and sample sd (``ddof=1``; 0 for one held trial) of the recorded
-        pressure (kPa), fraction of trials held, and ``solver_failures``: trials whose cone program
-        gave no answer, counted apart (neither held nor not held; ``held_fraction`` is over the others).
+        Per mass: mass (g), mean and sample sd (``ddof=1``; 0 for one held trial) of the recorded pressure
+        (kPa), ``held_fraction`` of the other trials than the ``solver_failures`` (no solver answer).
     """
     masses = trials[0]["masses"]
     rows = []
@@ -275,8 +274,7 @@ def table(results: dict) -> dict:
     dict
         ``rows`` (per mass: ``mass_g``, ``{optimal,random}_{mean,sd}_kpa``, ``held_fraction_{optimal,random}``),
         ``mean_reduction_pct`` (the mean of ``100 (random - optimal) / random`` over the masses where
-        both positions held; ``None`` if none), ``masses_compared`` (how many masses it takes) and
-        ``solver_failures`` (trials and masses without a solver's answer, counted apart; see :func:`summary`).
+        both positions held; ``None`` if none), ``masses_compared`` (how many masses it takes), ``solver_failures``.
     """
     opt, rnd = summary(results["optimal"]), summary(results["random"])
     rows, red = [], []
@@ -286,8 +284,7 @@ def table(results: dict) -> dict:
                      "held_fraction_optimal": o["held_fraction"], "held_fraction_random": r["held_fraction"]})
         if o["mean_kpa"] is not None and r["mean_kpa"] is not None:
             red.append(100.0 * (r["mean_kpa"] - o["mean_kpa"]) / r["mean_kpa"])
-    return {"rows": rows, "mean_reduction_pct": float(np.mean(red)) if red else None,
-            "masses_compared": len(red),
+    return {"rows": rows, "mean_reduction_pct": float(np.mean(red)) if red else None, "masses_compared": len(red),
             "solver_failures": sum(x["solver_failures"] for x in opt + rnd)}
 
 

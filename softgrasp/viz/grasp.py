@@ -89,24 +89,83 @@ def grasp_3d(alpha, beta, radius, ax=None, label=None, color="C3", fingers=True)
         Refused angles or radius.
     """
     ax = axes(ax, (6, 6), projection="3d")
+    sphere_3d(ax, radius)
+    contacts_3d(ax, alpha, beta, radius, label, color, fingers)
+    return ax
+
+
+def sphere_3d(ax, radius, facets=24):
+    """The sphere (``facets`` bands pole to pole, twice as many round), its equator and the axes' limits.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.Axes3D
+        A 3-D axes.
+    radius : float
+        Sphere radius (m).
+    facets : int
+        Bands from pole to pole (>= 4; fewer draw faster).
+
+    Returns
+    -------
+    list
+        The artists drawn.
+
+    Raises
+    ------
+    ParameterError
+        Refused radius.
+    """
     A = validate.check("radius", radius, scalar=True)
-    u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 48), np.linspace(0, np.pi, 24))
-    ax.plot_surface(A * np.cos(u) * np.sin(v), A * np.sin(u) * np.sin(v), A * np.cos(v),
-                    color="0.85", alpha=0.35, linewidth=0)
+    u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 2 * facets), np.linspace(0, np.pi, facets))
+    out = [ax.plot_surface(A * np.cos(u) * np.sin(v), A * np.sin(u) * np.sin(v), A * np.cos(v),
+                           color="0.85", alpha=0.35, linewidth=0)]
     t = np.linspace(0, 2 * np.pi, 100)
-    ax.plot(A * np.cos(t), A * np.sin(t), 0 * t, color="0.5", lw=0.8, ls="--")  # the xoy plane
-    p = matrix.contact_points(alpha, beta, A)
-    ax.scatter(*p.T, color=color, s=40, depthshade=False, label=label)
-    nrm = matrix.contact_frames(alpha, beta)[..., 2]
-    ax.quiver(*p.T, *(0.35 * A * nrm).T, color=color, lw=1)
-    if fingers:
-        for arc in fingers_to_contacts(alpha, beta, A):
-            ax.plot(*arc.T, color="C0", lw=4, alpha=0.7, solid_capstyle="round")
+    out += ax.plot(A * np.cos(t), A * np.sin(t), 0 * t, color="0.5", lw=0.8, ls="--")  # the xoy plane
     lim = 1.3 * A
     ax.set(xlim=(-lim, lim), ylim=(-lim, lim), zlim=(-lim, 1.6 * A), xlabel="x (m)", ylabel="y (m)",
            zlabel="z (m)")
     ax.set_box_aspect((1, 1, (1.6 + 1.3) / 2.6))
-    return ax
+    return out
+
+
+def contacts_3d(ax, alpha, beta, radius, label=None, color="C3", fingers=True):
+    """The contacts, their inward normals and (``fingers``) the fingers on a sphere of ``radius`` (m).
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.Axes3D
+        A 3-D axes.
+    alpha, beta : array_like
+        Contact angles of Eq. (16) (rad), shape ``(n,)``.
+    radius : float
+        Sphere radius (m).
+    label : str, optional
+        The contacts' legend entry.
+    color : str
+        The contacts' and normals' colour.
+    fingers : bool
+        Draw the fingers (:func:`fingers_to_contacts`).
+
+    Returns
+    -------
+    list
+        The artists drawn (remove them to redraw other contacts on the same sphere).
+
+    Raises
+    ------
+    ParameterError
+        Refused angles or radius.
+    """
+    A = validate.check("radius", radius, scalar=True)
+    p = matrix.contact_points(alpha, beta, A)
+    out = [ax.scatter(*p.T, color=color, s=40, depthshade=False, label=label)]
+    nrm = matrix.contact_frames(alpha, beta)[..., 2]
+    out.append(ax.quiver(*p.T, *(0.35 * A * nrm).T, color=color, lw=1))
+    if fingers:
+        for arc in fingers_to_contacts(alpha, beta, A):
+            out += ax.plot(*arc.T, color="C0", lw=4, alpha=0.7, solid_capstyle="round")
+    return out
 
 
 def convergence(logbook, ax=None, label="", color="C0", mean=True, optimum=None,
@@ -149,4 +208,4 @@ def convergence(logbook, ax=None, label="", color="C0", mean=True, optimum=None,
     return ax
 
 
-__all__ = ["fingers_to_contacts", "grasp_3d", "convergence"]
+__all__ = ["sphere_3d", "contacts_3d", "fingers_to_contacts", "grasp_3d", "convergence"]
