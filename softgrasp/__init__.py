@@ -13,7 +13,8 @@ A house grouped by concept; dependencies flow one way, from the foundations up
 - :mod:`softgrasp.finger` the soft finger: :mod:`softgrasp.finger.geometry`,
   :mod:`softgrasp.finger.kinematics` (Eqs. 4-6), :mod:`softgrasp.finger.material`,
   :mod:`softgrasp.finger.yeoh` (Eqs. 1-3), :mod:`softgrasp.finger.presets`,
-  :mod:`softgrasp.finger.beam`, :mod:`softgrasp.finger.model`, :mod:`softgrasp.finger.contact`, :mod:`softgrasp.finger.mullins`,
+  :mod:`softgrasp.finger.beam`, :mod:`softgrasp.finger.model` (its methods in :mod:`softgrasp.finger.pose`,
+  :mod:`softgrasp.finger.stress`, :mod:`softgrasp.finger.forces`), :mod:`softgrasp.finger.contact`, :mod:`softgrasp.finger.mullins`,
   :mod:`softgrasp.finger.fatigue`, :mod:`softgrasp.finger.aging`
 - :mod:`softgrasp.grasp` the grasp: :mod:`softgrasp.grasp.inputs`, :mod:`softgrasp.grasp.matrix` (Eqs. 7-18),
   :mod:`softgrasp.grasp.inertia` (Eq. 15's closed form), :mod:`softgrasp.grasp.sphere`,
@@ -29,7 +30,8 @@ A house grouped by concept; dependencies flow one way, from the foundations up
   :mod:`softgrasp.fem.solid_probe`, :mod:`softgrasp.fem.solid_study`, :mod:`softgrasp.fem.solid_budget`,
   :mod:`softgrasp.fem.solid_cache`
 - :mod:`softgrasp.rig` the test rig, simulated: :mod:`softgrasp.rig.control`,
-  :mod:`softgrasp.rig.pneumatics`, :mod:`softgrasp.rig.hand`, :mod:`softgrasp.rig.system`,
+  :mod:`softgrasp.rig.pneumatics`, :mod:`softgrasp.rig.hand`, :mod:`softgrasp.rig.shapes`,
+  :mod:`softgrasp.rig.placement`, :mod:`softgrasp.rig.system`,
   :mod:`softgrasp.rig.protocol`, :mod:`softgrasp.rig.experiments`
 - :mod:`softgrasp.studies` the computations behind the chapters: :mod:`softgrasp.studies.eta_force`,
   :mod:`softgrasp.studies.channels`, :mod:`softgrasp.studies.channel_claims`,

@@ -33,7 +33,7 @@ from softgrasp.finger.geometry import FingerGeometry
 from softgrasp.finger.model import finger_model
 from softgrasp.finger.yeoh import Yeoh, neo_hookean
 from softgrasp.grasp import conic, force, ga, hold, matrix, quality, sphere
-from softgrasp.rig import control, experiments, hand, pneumatics, protocol
+from softgrasp.rig import control, experiments, placement, pneumatics, protocol, shapes
 from softgrasp.rig.system import Rig
 from softgrasp.studies import eta_force, pressure_scan, rig as rig_studies
 
@@ -211,12 +211,12 @@ CALLS = [
     Call("protocol.run_trial", protocol.run_trial, dict(setup=SETUP, position="optimal", masses=[0.1], seed=1,
                                                         trial=0),
          lambda r: all(p is None or p >= 0 for p in r["recorded"])),
-    Call("hand.Sphere", hand.Sphere, dict(radius=A)),
-    Call("hand.Cylinder", hand.Cylinder, dict(radius=0.04, height=0.1)),
-    Call("hand.Cuboid", hand.Cuboid, dict(width=0.05, depth=0.05, height=0.1)),
-    Call("hand.same_volume_shapes", hand.same_volume_shapes, dict(volume=6e-4, cylinder_aspect=1.0,
-                                                                  cuboid_aspect=1.0)),
-    Call("hand.Pose", hand.Pose, dict(x=0.0, y=0.0, z=-0.1, yaw=0.0)),
+    Call("shapes.Sphere", shapes.Sphere, dict(radius=A)),
+    Call("shapes.Cylinder", shapes.Cylinder, dict(radius=0.04, height=0.1)),
+    Call("shapes.Cuboid", shapes.Cuboid, dict(width=0.05, depth=0.05, height=0.1)),
+    Call("shapes.same_volume_shapes", shapes.same_volume_shapes, dict(volume=6e-4, cylinder_aspect=1.0,
+                                                                      cuboid_aspect=1.0)),
+    Call("placement.Pose", placement.Pose, dict(x=0.0, y=0.0, z=-0.1, yaw=0.0)),
     Call("pneumatics.orifice_flow", pneumatics.orifice_flow, dict(p_up=2e5, p_down=1e5, area=1e-6)),
     Call("pneumatics.Sensor", pneumatics.Sensor, dict(noise=200.0, resolution=100.0, rate=1000.0)),
     Call("pneumatics.Pneumatics", pneumatics.Pneumatics, dict(supply_gauge=2e5, receiver_volume=1e-3)),

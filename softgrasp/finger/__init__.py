@@ -5,7 +5,8 @@ section quadrature and mid-plane profile), :mod:`~softgrasp.finger.kinematics` (
 constant-curvature arc, Eqs. (4)-(6)), :mod:`~softgrasp.finger.material` (the material
 interface and the strain-limiting layer), :mod:`~softgrasp.finger.yeoh` (the Yeoh silicone,
 Eqs. (1)-(3)), :mod:`~softgrasp.finger.presets` (the named materials),
-:mod:`~softgrasp.finger.model` (pressure to bend, stress and force),
+:mod:`~softgrasp.finger.model` (pressure to bend, stress and force; its methods of
+:mod:`~softgrasp.finger.pose`, :mod:`~softgrasp.finger.stress` and :mod:`~softgrasp.finger.forces`),
 :mod:`~softgrasp.finger.contact` (the fingertip on a sphere),
 :mod:`~softgrasp.finger.mullins` (the Mullins softening of the silicone),
 :mod:`~softgrasp.finger.fatigue` (its fatigue life and stiffness loss) and

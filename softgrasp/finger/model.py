@@ -8,9 +8,11 @@ bracketed Newton iteration; the geometry and its section quadrature are
 :class:`~softgrasp.finger.material.MaterialLaw`. It is valid for pressures in
 ``[0, max_pressure]`` (the smaller of ``pressure_limit`` and the pressure of a full turn or
 of the material's ``max_stretch``); outside, a ``ParameterError`` names the parameter, never
-NaN. The blocked tip force is ``P m_p / L``; the contact force on a sphere is
-:mod:`softgrasp.finger.contact`'s law. The derivation, what the model leaves out and its
-frames are on the book's methods page (The analytical finger).
+NaN. Its methods come in four groups: the moment balance here (pressure to bend and back);
+where the bent finger is (:mod:`softgrasp.finger.pose`, Eq. (5)); the stress of its top fibre
+(:mod:`softgrasp.finger.stress`); its forces (:mod:`softgrasp.finger.forces`: the blocked tip
+force ``P m_p / L`` and :mod:`softgrasp.finger.contact`'s law on a sphere). The derivation,
+what the model leaves out and its frames are on the book's methods page (The analytical finger).
 
 **What it gets wrong, and by how much.** The section counts the roof and the chamber walls
 as bending fibres that run the whole length of the finger; in a PneuNet the slots between
@@ -31,10 +33,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from softgrasp import validate
-from softgrasp.finger import contact, kinematics
 from softgrasp.finger.beam import Beam
+from softgrasp.finger.forces import FingerForces
 from softgrasp.finger.geometry import FingerGeometry
+from softgrasp.finger.pose import FingerPose
 from softgrasp.finger.presets import as_material
+from softgrasp.finger.stress import FingerStress
 
 FIBRE_MODES = ("uniaxial", "planar")
 """How a silicone fibre of the top layer deforms: free to contract (uniaxial) or held across the width (planar)."""
@@ -42,32 +46,6 @@ FIBRE_MODES = ("uniaxial", "planar")
 
 MAX_BEND = 2 * math.pi
 """Largest bending angle the model accepts (rad): a full turn, beyond which the finger would run into itself."""
-
-
-def to_fig14(points, length):
-    """Points of the Eq. (5) base frame (m, ``(..., 3)``) in the frame of Fig. 14a: ``(x, y)`` in m.
-
-    Origin at the finger's end before ventilation: ``x = -(x_base + L)`` along the
-    finger from base to tip, ``y = z_base`` perpendicular, towards the bending side.
-    ``length`` (m) broadcasts against ``points[..., 0]``.
-
-    Parameters
-    ----------
-    points : array_like
-        Points in the base frame of Eq. (5) (m), shape ``(..., 3)``.
-    length : float or array_like
-        Finger length ``L`` (m).
-
-    Returns
-    -------
-    tuple of numpy.ndarray
-        ``(x, y)`` (m), each of shape ``points.shape[:-1]``.
-    """
-    p = np.asarray(points, dtype=float)
-    return -(p[..., 0] + length), p[..., 2]
-
-
-_CONTACT = ("radius", "alpha", "mount_angle")  # the arguments of a contact with a sphere
 
 
 def _per_geometry(geometry, v):
@@ -87,7 +65,7 @@ def _as_geometries(geometry) -> tuple[tuple, bool]:
 
 
 @dataclass(frozen=True)
-class FingerModel:
+class FingerModel(FingerPose, FingerStress, FingerForces):
     """The quasi-static constant-curvature finger (softgrasp model, module docstring).
 
     ``geometry``: one :class:`~softgrasp.finger.geometry.FingerGeometry` or a sequence of them
@@ -169,26 +147,101 @@ class FingerModel:
         return _per_geometry(self.geometry, self._beam.L)
 
     def with_material(self, material) -> "FingerModel":
-        """The same finger with another top-layer material (a preset name or a MaterialLaw)."""
+        """The same finger with another top-layer material (a preset name or a MaterialLaw).
+
+        Parameters
+        ----------
+        material : MaterialLaw or str
+            The new top-layer silicone (a preset name of :mod:`softgrasp.finger.presets`).
+
+        Returns
+        -------
+        FingerModel
+            Geometry, bottom layer, fibre mode and limits unchanged.
+        """
         return FingerModel(self.geometry, material, self.bottom, self.fibre_mode, self.pressure_limit, self.max_bend)
 
     # ------------------------------------------------------------------ bending
     def curvature(self, pressure) -> np.ndarray:
-        """Curvature ``k`` (1/m) of the finger at ventilation ``pressure`` (Pa)."""
+        """Curvature ``k`` (1/m) of the finger at ventilation ``pressure`` (Pa): the root of ``M(k) = P m_p``.
+
+        Parameters
+        ----------
+        pressure : array_like
+            Ventilation pressure (Pa), in ``[0, max_pressure]``; any shape that broadcasts against the geometries.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``k`` (1/m), of the broadcast shape of ``pressure`` and the geometries.
+
+        Raises
+        ------
+        ParameterError
+            A pressure outside ``[0, max_pressure]``; above it, the refusal says what sets the limit.
+        """
         return self._bend(pressure)[0]
 
     def bending_angle(self, pressure) -> np.ndarray:
-        """Bending angle ``theta = L k`` (rad) at ``pressure`` (Pa): Eq. (4) with ``k`` from the moment balance."""
+        """Bending angle ``theta = L k`` (rad) at ``pressure`` (Pa): Eq. (4) with ``k`` from the moment balance.
+
+        Parameters
+        ----------
+        pressure : array_like
+            Ventilation pressure (Pa), as in :meth:`curvature`.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``theta`` (rad), in ``[0, max_bend]``.
+
+        Raises
+        ------
+        ParameterError
+            A pressure below 0 or above ``max_pressure``.
+        """
         k, beam = self._bend(pressure)
         return beam.L * k  # Eq. (4)
 
     def linear_bending_angle(self, pressure) -> np.ndarray:
-        """The small-curvature linear solution ``theta = L m_p P / K0`` (rad): :meth:`bending_angle` as P -> 0."""
+        """The small-curvature linear solution ``theta = L m_p P / K0`` (rad): :meth:`bending_angle` as P -> 0.
+
+        Parameters
+        ----------
+        pressure : array_like
+            Ventilation pressure (Pa), >= 0 (no upper limit: the line runs on past the model's range).
+
+        Returns
+        -------
+        numpy.ndarray
+            ``theta`` (rad).
+
+        Raises
+        ------
+        ParameterError
+            A negative or non-finite pressure.
+        """
         (P,), beam = self._enter(pressure)
         return beam.L * beam.mp * validate.nonnegative("pressure", P) / beam.K0
 
     def pressure_for_angle(self, theta) -> np.ndarray:
-        """Ventilation pressure (Pa) that bends the finger through ``theta`` (rad): explicit, ``M(theta/L) / m_p``."""
+        """Ventilation pressure (Pa) that bends the finger through ``theta`` (rad): explicit, ``M(theta/L) / m_p``.
+
+        Parameters
+        ----------
+        theta : array_like
+            Bending angle (rad), in ``[0, max_bend]`` and reached within ``[0, max_pressure]``.
+
+        Returns
+        -------
+        numpy.ndarray
+            The pressure (Pa), the inverse of :meth:`bending_angle`.
+
+        Raises
+        ------
+        ValueError
+            ``theta`` outside ``[0, max_bend]`` (a ParameterError) or beyond the bend at ``max_pressure``.
+        """
         (th,), beam = self._enter(theta, names=("theta",))
         th = validate.check("", th, "theta", rng=validate.Range(0.0, self.max_bend, "rad"))
         P = beam.moment(th / beam.L) / beam.mp
@@ -199,93 +252,6 @@ class FingerModel:
                              f"model's upper pressure limit), got {validate.fmt(th[bad] if th.ndim else th)}")
         return P
 
-    def tip_position(self, pressure) -> np.ndarray:
-        """Tip position (m) in the base frame of Eq. (5) (finger along -x, curling to +z); shape ``(..., 3)``."""
-        k, beam = self._bend(pressure)
-        return kinematics.tip_position(k, beam.L)  # Eq. (5)
-
-    def end_displacement(self, pressure) -> tuple[np.ndarray, np.ndarray]:
-        """End displacement ``(x, y)`` (m) in the frame of Fig. 14a (:func:`to_fig14`).
-
-        ``x = L (sinc theta - 1) <= 0`` (the tip draws back), ``y = L (1 - cos theta) / theta >= 0``:
-        neither changes sign, so the model has no negative y at the start of ventilation.
-        """
-        k, beam = self._bend(pressure)
-        return to_fig14(kinematics.tip_position(k, beam.L), beam.L)  # Eq. (5), then the Fig. 14a frame
-
-    def arc(self, pressure, n: int = 50) -> np.ndarray:
-        """``n`` points (m) along the bent finger from base to tip in the Eq. (5) frame; shape ``(..., n, 3)``."""
-        k, beam = self._bend(pressure)
-        return kinematics.arc_points(k, beam.L, n)
-
-    # ------------------------------------------------------------------ stress and energy
-    def top_stretch(self, pressure) -> np.ndarray:
-        """Stretch of the outermost silicone fibre (the top of the roof) at ``pressure`` (Pa)."""
-        k, beam = self._bend(pressure)
-        return 1.0 + k * beam.smax
-
-    def top_stress(self, pressure, kind: str = "cauchy") -> np.ndarray:
-        """Largest bending stress in the top layer (Pa) at ``pressure``: the outermost fibre's.
-
-        ``kind``: ``cauchy`` (true stress; uniaxial, so also its von Mises stress) or
-        ``nominal``. This is a beam-fibre stress; a finite-element model's maximum
-        (Fig. 5) sits at chamber corners and in ballooning walls, which this model lacks.
-        """
-        validate.choice("kind", kind, ("cauchy", "nominal"))
-        lam = self.top_stretch(pressure)
-        P = self.material.stress_eps(lam - 1.0, self.fibre_mode)
-        if kind == "nominal":
-            return P
-        return lam * P / self.material.volume_ratio(lam, self.fibre_mode)
-
-    def top_energy_density(self, pressure) -> np.ndarray:
-        """Strain energy density (J/m^3) of the outermost fibre, the finger's largest (virgin if Mullins-softened)."""
-        return self.material.energy_eps(self.top_stretch(pressure) - 1.0, self.fibre_mode)
-
-    # ------------------------------------------------------------------ forces (softgrasp.finger.contact)
-    def blocked_force(self, pressure) -> np.ndarray:
-        """Blocked tip force (N) at ``pressure`` (Pa): the straight finger held at its tip, ``P m_p / L``."""
-        (P,), beam = self._enter(pressure, pressure=True)
-        return P * beam.mp / beam.L  # softgrasp model: base-section moment balance
-
-    def wrap_angle(self, radius, alpha, mount_angle=0.0) -> np.ndarray:
-        """Bend ``theta_c = alpha - pi/2 + mount_angle`` (rad) at which the tip touches a sphere of ``radius`` (m).
-
-        ``alpha`` (rad): the contact's polar angle of Eq. (16); the range is checked by
-        :func:`softgrasp.finger.contact.wrap_angle`.
-        """
-        (R, a, m0), beam = self._enter(radius, alpha, mount_angle, names=_CONTACT)
-        return contact.wrap_angle(beam.L, R, a, m0)
-
-    def touch_pressure(self, radius, alpha, mount_angle=0.0) -> np.ndarray:
-        """Pressure (Pa) at which the freely closing finger first touches the sphere: ``M(k_c) / m_p``."""
-        (R, a, m0), beam = self._enter(radius, alpha, mount_angle, names=_CONTACT)
-        return beam.contact_terms(R, a, m0)[0] / beam.mp
-
-    def contact_force(self, pressure, radius, alpha, mount_angle=0.0) -> np.ndarray:
-        """Normal contact force (N) of the tip on a sphere of ``radius`` (m) at contact angle ``alpha`` (rad).
-
-        Zero below the touch pressure; ``(P m_p - M(k_c)) / (L sinc theta_c)`` above (softgrasp model).
-        """
-        (P, R, a, m0), beam = self._enter(pressure, radius, alpha, mount_angle, pressure=True,
-                                          names=("pressure", *_CONTACT))
-        return contact.force(P * beam.mp, *beam.contact_terms(R, a, m0))
-
-    def max_contact_force(self, radius, alpha, mount_angle=0.0) -> np.ndarray:
-        """Largest contact force (N) the finger reaches at this contact within its valid pressure range."""
-        (R, a, m0), beam = self._enter(radius, alpha, mount_angle, names=_CONTACT)
-        return contact.force(beam.p_max * beam.mp, *beam.contact_terms(R, a, m0))
-
-    def pressure_for_force(self, force, radius, alpha, mount_angle=0.0) -> np.ndarray:
-        """Ventilation pressure (Pa) at which the finger presses on the sphere with normal ``force`` (N, > 0).
-
-        Closed form, batched: ``P = (F L sinc theta_c + M(k_c)) / m_p``. A force the
-        finger cannot reach within its valid pressure range raises ValueError giving
-        the largest reachable force.
-        """
-        (F, R, a, m0), beam = self._enter(force, radius, alpha, mount_angle, names=("force", *_CONTACT))
-        F = validate.check("force", F)
-        return contact.pressure_for_force(F, *beam.contact_terms(R, a, m0), beam.mp, beam.p_max)
 
 
 def finger_model(material="paper", channel: str = "step", stiffness_factor: float = 1.0, **geometry) -> FingerModel:
@@ -314,4 +280,4 @@ def finger_model(material="paper", channel: str = "step", stiffness_factor: floa
     return FingerModel(FingerGeometry(channel=channel, **geometry), silicone.scaled(f) if f != 1.0 else silicone)
 
 
-__all__ = ["FIBRE_MODES", "MAX_BEND", "FingerModel", "finger_model", "to_fig14"]
+__all__ = ["FIBRE_MODES", "MAX_BEND", "FingerModel", "finger_model"]

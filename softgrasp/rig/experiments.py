@@ -26,7 +26,8 @@ from softgrasp.fem.compare import CALIBRATION_FACTOR
 from softgrasp.finger.geometry import SIZED
 from softgrasp.finger.model import finger_model
 from softgrasp.grasp import matrix
-from softgrasp.rig.hand import Hand, Sphere, same_volume_shapes
+from softgrasp.rig.hand import Hand
+from softgrasp.rig.shapes import Sphere, same_volume_shapes
 from softgrasp.rig.protocol import POSITIONS, Protocol, Setup, run_trial
 
 SHAPES = ("sphere", "cylinder", "cuboid")
@@ -122,7 +123,7 @@ def shape_setup(shape: str, finger, protocol: Protocol | None = None, radius: fl
     """The Table 2 hand on ``shape`` (sphere, cylinder, cuboid) of the sphere's volume, at its optimal pose.
 
     Sphere: Table 2's contacts. Cylinder and cuboid (upright, proportions of
-    :func:`softgrasp.rig.hand.same_volume_shapes`): centred, contacts at mid-height (the
+    :func:`softgrasp.rig.shapes.same_volume_shapes`): centred, contacts at mid-height (the
     analogue of Table 2's near-equator contacts), the cuboid turned so that its faces
     face the fingers.
 

@@ -9,9 +9,10 @@ integral of the rotating tangent)::
 
     p(s) = b + s sinc(k s / 2) [sin(m0 - k s / 2) e_r - cos(m0 - k s / 2) e_z]
 
-The object (:class:`Sphere`, :class:`Cylinder`, :class:`Cuboid`, with their signed
-distance functions) sits at a :class:`Pose`: its centre in the hand frame and its yaw
-about the vertical. The cylinder and the cuboid stand upright.
+The object (a :mod:`softgrasp.rig.shapes` sphere, cylinder or cuboid, with its signed
+distance function) sits at a :class:`~softgrasp.rig.placement.Pose`: its centre in the hand
+frame and its yaw about the vertical. The cylinder and the cuboid stand upright. Where to
+put the fingers' bases for a sphere and where an object touches: :mod:`softgrasp.rig.placement`.
 
 **Contact** (softgrasp model). As the pressure rises the finger bends freely until the
 first point of its arc touches the object, at bend ``theta_c`` (found by a scan of the bend
@@ -41,149 +42,12 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.optimize import brentq
 
 from softgrasp import validate
 from softgrasp.grasp import hold
+from softgrasp.rig.placement import HandPlacement, Pose
+from softgrasp.rig.shapes import normals
 
-
-# --------------------------------------------------------------------------- objects
-
-@dataclass(frozen=True)
-class Sphere:
-    """A sphere of ``radius`` (m), centred on its frame's origin."""
-
-    radius: float
-
-    def __post_init__(self):
-        object.__setattr__(self, "radius", validate.check("positive", self.radius, "radius", scalar=True))
-
-    name = "sphere"
-
-    @property
-    def volume(self) -> float:
-        return 4.0 / 3.0 * math.pi * self.radius ** 3
-
-    @property
-    def half_width(self) -> float:
-        """Horizontal distance (m) from the axis to the face the fingers meet at the contact height."""
-        return self.radius
-
-    def sdf(self, x):
-        """Signed distance (m) of points ``x`` (..., 3) in the object frame; < 0 inside."""
-        return np.linalg.norm(x, axis=-1) - self.radius
-
-
-@dataclass(frozen=True)
-class Cylinder:
-    """An upright cylinder of ``radius`` and ``height`` (m), centred on its frame's origin."""
-
-    radius: float
-    height: float
-
-    def __post_init__(self):
-        object.__setattr__(self, "radius", validate.check("positive", self.radius, "radius", scalar=True))
-        object.__setattr__(self, "height", validate.check("positive", self.height, "height", scalar=True))
-
-    name = "cylinder"
-
-    @property
-    def volume(self) -> float:
-        return math.pi * self.radius ** 2 * self.height
-
-    @property
-    def half_width(self) -> float:
-        return self.radius
-
-    def sdf(self, x):
-        x = np.asarray(x, dtype=float)
-        d = np.stack([np.hypot(x[..., 0], x[..., 1]) - self.radius, np.abs(x[..., 2]) - 0.5 * self.height], -1)
-        return np.minimum(d.max(-1), 0.0) + np.linalg.norm(np.maximum(d, 0.0), axis=-1)
-
-
-@dataclass(frozen=True)
-class Cuboid:
-    """An upright cuboid of ``width`` (x), ``depth`` (y) and ``height`` (z) (m), centred on its frame's origin."""
-
-    width: float
-    depth: float
-    height: float
-
-    def __post_init__(self):
-        for name in ("width", "depth", "height"):
-            object.__setattr__(self, name, validate.check("positive", getattr(self, name), name, scalar=True))
-
-    name = "cuboid"
-
-    @property
-    def volume(self) -> float:
-        return self.width * self.depth * self.height
-
-    @property
-    def half_width(self) -> float:
-        return 0.5 * min(self.width, self.depth)
-
-    def sdf(self, x):
-        q = np.abs(np.asarray(x, dtype=float)) - 0.5 * np.array([self.width, self.depth, self.height])
-        return np.linalg.norm(np.maximum(q, 0.0), axis=-1) + np.minimum(q.max(-1), 0.0)
-
-
-def same_volume_shapes(volume: float, cylinder_aspect: float = 1.0, cuboid_aspect: float = 1.0) -> dict:
-    """Sphere, upright cylinder and square cuboid of the same ``volume`` (m^3).
-
-    The paper says only "the same weight and volume" (Section 4.3, Fig. 16): the proportions
-    are softgrasp's assumption, ``height = cylinder_aspect * diameter`` for the cylinder and
-    ``height = cuboid_aspect * side`` on a square base for the cuboid (1 and 1: as tall as wide).
-    """
-    v = validate.check("positive", volume, "volume", scalar=True)
-    ca = validate.check("positive", cylinder_aspect, "cylinder_aspect", scalar=True)
-    qa = validate.check("positive", cuboid_aspect, "cuboid_aspect", scalar=True)
-    r_cyl = (v / (2.0 * math.pi * ca)) ** (1.0 / 3.0)
-    side = (v / qa) ** (1.0 / 3.0)
-    return {"sphere": Sphere((3.0 * v / (4.0 * math.pi)) ** (1.0 / 3.0)),
-            "cylinder": Cylinder(r_cyl, 2.0 * ca * r_cyl),
-            "cuboid": Cuboid(side, side, qa * side)}
-
-
-def normals(obj, x, h: float = 1e-7):
-    """Outward unit normals (..., 3) of ``obj`` at points ``x`` (object frame), by central differences of its sdf."""
-    x = np.asarray(x, dtype=float)
-    g = np.stack([obj.sdf(x + h * e) - obj.sdf(x - h * e) for e in np.eye(3)], -1)
-    return g / np.linalg.norm(g, axis=-1, keepdims=True)
-
-
-# ------------------------------------------------------------------------------ pose
-
-@dataclass(frozen=True)
-class Pose:
-    """The object's centre in the hand frame (m) and its yaw about the vertical (rad)."""
-
-    x: float = 0.0
-    y: float = 0.0
-    z: float = -0.1
-    yaw: float = 0.0
-
-    def __post_init__(self):
-        for name in ("x", "y", "z", "yaw"):
-            object.__setattr__(self, name, validate.check("finite", getattr(self, name), name, scalar=True))
-
-    def to_object(self, p):
-        """Hand-frame points ``p`` (..., 3) in the object frame."""
-        c, s = math.cos(self.yaw), math.sin(self.yaw)
-        d = np.asarray(p, dtype=float) - np.array([self.x, self.y, self.z])
-        return np.stack([c * d[..., 0] + s * d[..., 1], -s * d[..., 0] + c * d[..., 1], d[..., 2]], -1)
-
-    def to_hand_vector(self, v):
-        """Object-frame vectors ``v`` (..., 3) in the hand frame."""
-        c, s = math.cos(self.yaw), math.sin(self.yaw)
-        v = np.asarray(v, dtype=float)
-        return np.stack([c * v[..., 0] - s * v[..., 1], s * v[..., 0] + c * v[..., 1], v[..., 2]], -1)
-
-    def moved(self, dx=0.0, dy=0.0, dz=0.0, dyaw=0.0) -> "Pose":
-        return Pose(self.x + dx, self.y + dy, self.z + dz, self.yaw + dyaw)
-
-
-# ------------------------------------------------------------------------------ hand
 
 @dataclass
 class Contacts:
@@ -242,7 +106,7 @@ class Contacts:
 
 
 @dataclass(frozen=True)
-class Hand:
+class Hand(HandPlacement):
     """A palm with fingers at ``mount_radius`` (m) and ``mount_azimuths`` (rad), tilted out by ``mount_angle`` (rad).
 
     ``finger`` is a :class:`softgrasp.finger.model.FingerModel` (any finger: analytical,
@@ -284,7 +148,23 @@ class Hand:
         return self.mount_radius * e_r, e_r, e_phi
 
     def arc(self, theta, s=None):
-        """Points (nf, ns, 3) of every finger bent through ``theta`` (rad, (nf,)) at arc lengths ``s`` (m)."""
+        """Points (nf, ns, 3) of every finger bent through ``theta`` (rad, (nf,)) at arc lengths ``s`` (m).
+
+        The arc of the module docstring, ``p(s)`` in the hand frame (Eqs. 4-5 turned onto each
+        finger's radial plane and tilted by ``mount_angle``).
+
+        Parameters
+        ----------
+        theta : array_like
+            Bend of each finger (rad), shape ``(nf,)``.
+        s : array_like, optional
+            Arc lengths (m) from the base, shape ``(ns,)``; default ``n_arc`` points from 0 to ``L``.
+
+        Returns
+        -------
+        numpy.ndarray
+            Points in the hand frame (m), shape ``(nf, ns, 3)``.
+        """
         L = float(self.finger.length)
         s = np.linspace(0.0, L, self.n_arc) if s is None else np.asarray(s, dtype=float)
         b, e_r, _ = self.frames()
@@ -297,7 +177,22 @@ class Hand:
                 - (r * np.cos(ang))[..., None] * ez)
 
     def contacts(self, obj, pose: Pose, iterations: int = 48) -> Contacts:
-        """Where each finger first touches ``obj`` at ``pose`` as the pressure rises (module docstring)."""
+        """Where each finger first touches ``obj`` at ``pose`` as the pressure rises (module docstring).
+
+        Parameters
+        ----------
+        obj : Sphere, Cylinder or Cuboid
+            The object (:mod:`softgrasp.rig.shapes`).
+        pose : Pose
+            Its centre (m) and yaw (rad) in the hand frame.
+        iterations : int
+            Bisection steps on the scan's first bracket of each finger's touching bend (each halves it).
+
+        Returns
+        -------
+        Contacts
+            One row per finger; a finger that misses the object within its bend range is not ``touched``.
+        """
         nf, tmax = self.n_fingers, self.max_bend
         s = np.linspace(0.0, float(self.finger.length), self.n_arc)[1:]
 
@@ -329,54 +224,5 @@ class Hand:
         slope = np.where(touched, float(self.finger.pressure_moment_arm) / np.where(touched, lever, 1.0), 0.0)
         return Contacts(touched, theta, point, normal, lever, pt, slope, collides, s[j])
 
-    # ------------------------------------------------------------------ design and optimal pose
-    @classmethod
-    def for_sphere(cls, finger, radius: float, alpha: float, azimuths, mount_angle: float = 0.0,
-                   n_arc: int = 97) -> "Hand":
-        """The hand whose tips touch a sphere of ``radius`` (m) tangentially at polar angle ``alpha`` (rad).
 
-        The tip is tangent to the sphere at ``alpha`` when the bend is
-        ``theta_c = alpha - pi/2 + mount_angle`` (as in ``FingerModel.wrap_angle``); the mount
-        radius follows from the tip's radial position at that bend.
-        """
-        th = float(finger.wrap_angle(radius, alpha, mount_angle))
-        L = float(finger.length)
-        half = 0.5 * th
-        inward = L * float(np.sinc(half / math.pi)) * math.sin(mount_angle - half)
-        return cls(finger, radius * math.sin(alpha) - inward, tuple(azimuths), mount_angle, n_arc)
-
-    def sphere_pose(self, radius: float, alpha: float) -> Pose:
-        """The pose (centred, yaw 0) at which the tips touch a sphere of ``radius`` tangentially at ``alpha``."""
-        th = float(self.finger.wrap_angle(radius, alpha, self.mount_angle))
-        tip = self.arc(np.full(self.n_fingers, th), [float(self.finger.length)])[0, 0]
-        return Pose(0.0, 0.0, float(tip[2] - radius * math.cos(alpha)), 0.0)
-
-    def centred_pose(self, obj, contact_height: float = 0.0, yaw: float = 0.0) -> Pose:
-        """The centred pose at which finger 0 first touches ``obj`` at ``contact_height`` (m) above its centre.
-
-        Found by a bracketed root search (brentq) on the object's depth below the palm;
-        raises ValueError if no depth in range gives that contact.
-        """
-        L = float(self.finger.length)
-
-        def height_at(z):
-            c = self.contacts(obj, Pose(0.0, 0.0, z, yaw))
-            if c.collides or not c.touched[0]:
-                return None
-            return float(c.point[0, 2] - z)
-
-        zs = np.linspace(-2.0 * L - 2.0 * obj.half_width, 0.0, 17)
-        hs = [height_at(z) for z in zs]
-        for i in range(len(zs) - 1):
-            a, b = hs[i], hs[i + 1]
-            if a is not None and b is not None and (a - contact_height) * (b - contact_height) <= 0:
-                def miss(z, a=a):
-                    h = height_at(z)
-                    return (a if h is None else h) - contact_height
-
-                z = brentq(miss, zs[i], zs[i + 1], xtol=1e-8)
-                return Pose(0.0, 0.0, float(z), yaw)
-        raise ValueError(f"contact_height must be reachable by this hand on a {obj.name}, got {contact_height:g} m")
-
-
-__all__ = ["Sphere", "Cylinder", "Cuboid", "same_volume_shapes", "normals", "Pose", "Contacts", "Hand"]
+__all__ = ["Contacts", "Hand"]

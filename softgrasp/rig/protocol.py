@@ -32,6 +32,8 @@ import numpy as np
 
 from softgrasp import paper, validate
 from softgrasp.rig import hand as hand_mod
+from softgrasp.rig.placement import Pose
+from softgrasp.rig.shapes import Sphere
 from softgrasp.rig.pneumatics import Sensor
 
 POSITIONS = ("optimal", "random", "contacts")
@@ -61,7 +63,7 @@ class RandomPose:
         for name in ("offset", "height", "yaw"):
             object.__setattr__(self, name, validate.check("nonnegative", getattr(self, name), name, scalar=True))
 
-    def draw(self, rng: np.random.Generator, base: hand_mod.Pose) -> hand_mod.Pose:
+    def draw(self, rng: np.random.Generator, base: Pose) -> Pose:
         """A random pose: ``base`` moved by one draw of this distribution.
 
         Parameters
@@ -176,7 +178,7 @@ class Setup:
 
     hand: hand_mod.Hand
     obj: object
-    optimal: hand_mod.Pose
+    optimal: Pose
     protocol: Protocol = field(default_factory=Protocol)
     table2: tuple | None = None        # (alpha, betas) (rad) for plain random contacts on the sphere
 
@@ -243,7 +245,7 @@ def place(setup: Setup, position: str, rng: np.random.Generator):
     Returns
     -------
     tuple
-        ``(pose, contacts)``: a :class:`~softgrasp.rig.hand.Pose` and its
+        ``(pose, contacts)``: a :class:`~softgrasp.rig.placement.Pose` and its
         :class:`~softgrasp.rig.hand.Contacts`.
 
     Raises
@@ -275,7 +277,7 @@ def tangent_contacts(setup: Setup, alpha, dbeta) -> hand_mod.Contacts:
     Parameters
     ----------
     setup : Setup
-        A setup whose object is a :class:`~softgrasp.rig.hand.Sphere` and whose ``table2`` is set.
+        A setup whose object is a :class:`~softgrasp.rig.shapes.Sphere` and whose ``table2`` is set.
     alpha : array_like
         Polar angle of each contact (rad, Eq. (16)), shape ``(n_fingers,)``.
     dbeta : array_like
@@ -292,7 +294,7 @@ def tangent_contacts(setup: Setup, alpha, dbeta) -> hand_mod.Contacts:
     ParameterError
         An ``alpha`` without a tip contact on this sphere (:func:`softgrasp.finger.contact.wrap_angle`).
     """
-    if setup.table2 is None or not isinstance(setup.obj, hand_mod.Sphere):
+    if setup.table2 is None or not isinstance(setup.obj, Sphere):
         raise ValueError("position must be optimal or random for a non-spherical object (contacts: sphere only)")
     f, R, m0 = setup.hand.finger, setup.obj.radius, setup.hand.mount_angle
     beta = np.asarray(setup.table2[1]) + dbeta

@@ -16,7 +16,8 @@ import numpy as np
 from scipy import optimize
 
 from softgrasp import validate, verdict
-from softgrasp.finger.model import finger_model, to_fig14
+from softgrasp.finger.model import finger_model
+from softgrasp.finger.pose import to_fig14
 
 MM_PER_M = 1e3
 """Millimetres in a metre."""

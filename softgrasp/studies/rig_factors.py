@@ -24,11 +24,11 @@ from dataclasses import asdict
 import numpy as np
 
 from softgrasp import fingerprint, paper, store, validate
-from softgrasp.finger import geometry, material, presets
+from softgrasp.finger import forces, geometry, material, pose, presets, stress
 from softgrasp.finger import model as finger_mod
 from softgrasp.grasp import hold
 from softgrasp.rig import experiments as exp
-from softgrasp.rig import hand, pneumatics, protocol
+from softgrasp.rig import hand, placement, pneumatics, protocol, shapes
 from softgrasp.rig.pneumatics import Sensor
 from softgrasp.rig.protocol import Protocol, RandomPose
 from softgrasp.studies import sobol
@@ -76,7 +76,8 @@ NAMES = tuple(f.name for f in FACTORS)
 OUTPUTS = ("mean_reduction_pct", "mean_reduction_censored_pct")
 """The two outputs of :func:`reduction`: held-only, and failures counted at the pressure limit (%)."""
 
-MODULES = (finger_mod, geometry, material, presets, exp, hand, hold, pneumatics, protocol, red)
+MODULES = (finger_mod, forces, pose, stress, geometry, material, presets, exp, hand, placement, shapes, hold, pneumatics,
+           protocol, red)
 """The modules whose source a result of :func:`reduction` depends on (the cache key of a study)."""
 
 

@@ -10,7 +10,8 @@ where a key says so (as :func:`softgrasp.rig.experiments.summary` gives them), e
 from __future__ import annotations
 
 from softgrasp import parallel, validate, verdict
-from softgrasp.rig import experiments, hand
+from softgrasp.rig import experiments
+from softgrasp.rig.shapes import same_volume_shapes
 from softgrasp.rig.protocol import Protocol
 
 OTHERS = ("cylinder", "cuboid")
@@ -57,7 +58,7 @@ def setups(finger_name: str, mu: float, mu_sd: float, cylinder_aspect: float, cu
     model = experiments.make_finger(finger_name)
     protocol = Protocol(mu=mu, mu_sd=mu_sd)
     sphere = experiments.sphere_setup(model, protocol)
-    objects = hand.same_volume_shapes(sphere.obj.volume, cylinder_aspect, cuboid_aspect)
+    objects = same_volume_shapes(sphere.obj.volume, cylinder_aspect, cuboid_aspect)
     out = {"sphere": sphere}
     for name in OTHERS:
         base = experiments.shape_setup(name, model, protocol)  # hand and yaw of the default proportions

@@ -5,7 +5,7 @@ Drawing aids only: the numbers a chapter reports come from :mod:`softgrasp.finge
 pressures in kPa, stresses in kPa or MPa, angles in degrees, in two frames (the methods page,
 "The analytical finger"): the base frame of Eqs. (5)-(6) (the finger along ``-x``, curling
 towards ``+z``) and the frame of Fig. 14a (origin at the finger's end before ventilation, ``x``
-along the finger, ``y`` towards the side it bends to; :func:`softgrasp.finger.model.to_fig14`).
+along the finger, ``y`` towards the side it bends to; :func:`softgrasp.finger.pose.to_fig14`).
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from softgrasp.finger import kinematics
-from softgrasp.finger.model import to_fig14
+from softgrasp.finger.pose import to_fig14
 from softgrasp.viz.axes import axes
 
 MM = 1e3

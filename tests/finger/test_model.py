@@ -1,6 +1,7 @@
 """The PneuNet finger: geometry, profile, the constant-curvature moment balance, forces and their inverse."""
 
 import math
+import pickle
 
 import numpy as np
 import pytest
@@ -11,7 +12,10 @@ from matplotlib.path import Path
 from softgrasp import validate
 from softgrasp.finger import aging, kinematics, presets
 from softgrasp.finger import material as M
+from softgrasp.finger.forces import FingerForces
 from softgrasp.finger.model import FingerModel, finger_model
+from softgrasp.finger.pose import FingerPose, to_fig14
+from softgrasp.finger.stress import FingerStress
 from softgrasp.finger.geometry import CHANNELS, FingerGeometry, Profile
 
 channels = st.sampled_from(CHANNELS)
@@ -184,6 +188,18 @@ def test_tip_follows_the_kinematics_and_fig14_frame(paper):
     # the first kPa on; no negative y at the start of ventilation, and y exceeds |x| over tens of degrees
     assert np.all(x <= 0) and np.all(y >= 0) and np.all(y[1:] > np.abs(x[1:]))
     assert paper.arc(P, 20).shape == (9, 20, 3)
+    np.testing.assert_array_equal(to_fig14(paper.tip_position(0.0), paper.length), (0.0, 0.0))  # the origin of Fig. 14a
+    np.testing.assert_allclose(paper.arc(P, 20)[:, -1], paper.tip_position(P), atol=1e-17)
+
+
+def test_the_model_pickles_with_every_group_of_methods(paper):
+    """The rig ships fingers to worker processes: the copy is equal and answers bit for bit."""
+    twin = pickle.loads(pickle.dumps(paper))
+    assert twin == paper and all(isinstance(twin, g) for g in (FingerPose, FingerStress, FingerForces))
+    P, a = np.array([10e3, 30e3]), math.radians(100)
+    for answer in (lambda m: m.bending_angle(P), lambda m: m.end_displacement(P)[1], lambda m: m.top_stress(P),
+                   lambda m: m.contact_force(P, 0.054, a), lambda m: m.pressure_for_force(0.01, 0.054, a)):
+        np.testing.assert_array_equal(answer(twin), answer(paper))
 
 
 def test_batched_geometries_match_one_by_one():

@@ -8,7 +8,7 @@ import pytest
 from softgrasp import paper, parallel, validate
 from softgrasp.finger.model import finger_model
 from softgrasp.grasp import force, hold
-from softgrasp.rig import control, experiments, hand, pneumatics, protocol
+from softgrasp.rig import control, experiments, hand, placement, pneumatics, protocol, shapes
 from softgrasp.rig.system import Rig
 
 A = 0.054
@@ -94,7 +94,7 @@ def test_sensor_noise_and_resolution():
 def test_tangent_tip_contact_is_the_finger_models_contact_force(weak):
     m0 = math.radians(5.0)
     h = hand.Hand.for_sphere(weak, A, ALPHA, np.radians([45, 135, 225, 315]), m0)
-    c = h.contacts(hand.Sphere(A), h.sphere_pose(A, ALPHA))
+    c = h.contacts(shapes.Sphere(A), h.sphere_pose(A, ALPHA))
     assert c.touched.all() and not c.collides
     np.testing.assert_allclose(c.theta, weak.wrap_angle(A, ALPHA, m0), atol=1e-6)
     np.testing.assert_allclose(c.touch_pressure, weak.touch_pressure(A, ALPHA, m0), rtol=1e-4)
@@ -102,11 +102,42 @@ def test_tangent_tip_contact_is_the_finger_models_contact_force(weak):
     np.testing.assert_allclose(c.normal_force(P), weak.contact_force(P, A, ALPHA, m0), rtol=1e-4)
 
 
+def test_object_distances_and_normals_are_exact():
+    sph, cyl, box = shapes.Sphere(0.05), shapes.Cylinder(0.04, 0.1), shapes.Cuboid(0.06, 0.04, 0.1)
+    x = np.array([[0.08, 0.0, 0.0], [0.0, 0.0, 0.09], [0.05, 0.0, 0.08]])  # beside, above, off a rim or an edge
+    np.testing.assert_allclose(sph.sdf(x), np.linalg.norm(x, axis=1) - 0.05, rtol=1e-15)
+    np.testing.assert_allclose(cyl.sdf(x), [0.04, 0.04, math.hypot(0.01, 0.03)], rtol=1e-12)
+    np.testing.assert_allclose(box.sdf(x), [0.05, 0.04, math.hypot(0.02, 0.03)], rtol=1e-12)
+    assert sph.sdf([0.0, 0.0, 0.0]) == -0.05 and box.sdf([0.0, 0.0, 0.0]) == pytest.approx(-0.02)  # < 0 inside
+    on_sphere = np.array([0.03, 0.0, 0.04])
+    np.testing.assert_allclose(shapes.normals(sph, on_sphere), on_sphere / 0.05, atol=1e-6)
+    np.testing.assert_allclose(shapes.normals(cyl, [[0.04, 0.0, 0.01], [0.01, 0.0, 0.05]]), [[1, 0, 0], [0, 0, 1]],
+                               atol=1e-6)  # mantle and cap
+    np.testing.assert_allclose(shapes.normals(box, [[0.03, 0.005, 0.01], [0.03, 0.02, 0.0]]),
+                               [[1, 0, 0], [2 ** -0.5, 2 ** -0.5, 0]], atol=1e-6)  # a face; an edge bisects
+
+
+def test_a_pose_is_a_rigid_motion_and_a_sphere_ignores_its_yaw(weak):
+    pose = placement.Pose(0.01, -0.02, -0.1, 0.7)
+    p = np.array([[0.03, 0.01, -0.05], [0.0, 0.0, 0.0]])
+    q = pose.to_object(p)
+    np.testing.assert_allclose(pose.to_hand_vector(q) + [pose.x, pose.y, pose.z], p, atol=1e-15)  # the inverse
+    np.testing.assert_allclose(np.linalg.norm(q - q[1], axis=1), np.linalg.norm(p - p[1], axis=1), rtol=1e-14)
+    np.testing.assert_allclose(pose.to_object([pose.x, pose.y, pose.z]), 0.0, atol=1e-15)  # the centre
+    moved = pose.moved(0.01, 0.0, 0.02, -0.7)
+    assert (moved.x, moved.y, moved.z, moved.yaw) == pytest.approx((0.02, -0.02, -0.08, 0.0))
+    h = hand.Hand.for_sphere(weak, A, ALPHA, np.radians([45, 135, 225, 315]), math.radians(5.0))
+    on = h.sphere_pose(A, ALPHA)
+    c0, c1 = h.contacts(shapes.Sphere(A), on), h.contacts(shapes.Sphere(A), on.moved(dyaw=1.0))
+    np.testing.assert_allclose(c1.touch_pressure, c0.touch_pressure, rtol=1e-9)
+    np.testing.assert_allclose(c1.point, c0.point, atol=1e-12)
+
+
 @pytest.mark.parametrize("mass, mu", [(0.05, 0.5), (0.12, 0.8), (0.1, 0.3)])
 def test_symmetric_grasp_matches_the_closed_form(weak, mass, mu):
     h = hand.Hand.for_sphere(weak, A, ALPHA, np.radians([45, 135, 225, 315]))
     pose = h.sphere_pose(A, ALPHA)
-    c = h.contacts(hand.Sphere(A), pose)
+    c = h.contacts(shapes.Sphere(A), pose)
     res = c.holding_pressure([pose.x, pose.y, pose.z], mass, mu, weak.max_pressure)
     closed = hold.symmetric_holding_pressure(c.touch_pressure[0], c.slope[0], ALPHA, mass, mu)
     assert res.held
@@ -140,8 +171,8 @@ def test_recorded_minimum_pressure_rises_with_mass(sized):
 
 
 def test_shapes_of_the_same_volume(weak):
-    shapes = hand.same_volume_shapes(hand.Sphere(A).volume)
-    for obj in shapes.values():
+    objects = shapes.same_volume_shapes(shapes.Sphere(A).volume)
+    for obj in objects.values():
         assert obj.volume == pytest.approx(4 / 3 * math.pi * A ** 3, rel=1e-12)
     for name in ("cylinder", "cuboid"):
         s = experiments.shape_setup(name, weak)
