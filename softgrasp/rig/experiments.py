@@ -11,8 +11,7 @@
 - :func:`height_scan`: the holding pressure of the centred hand over the object's height
   in the hand, with eta of the contacts (is the eta-optimal pose the pressure-optimal one?).
 
-Means over held trials only are conditioned on holding: positions that cannot hold drop
-out of the random mean, so the held fractions belong beside every mean.
+Means over held trials only are conditioned on holding: the held fractions belong beside them.
 """
 
 from __future__ import annotations
@@ -26,7 +25,8 @@ from softgrasp.fem.compare import CALIBRATION_FACTOR
 from softgrasp.finger.geometry import SIZED
 from softgrasp.finger.model import finger_model
 from softgrasp.grasp import matrix
-from softgrasp.rig.hand import Hand, Sphere, same_volume_shapes
+from softgrasp.rig.hand import Hand
+from softgrasp.rig.shapes import Sphere, same_volume_shapes
 from softgrasp.rig.protocol import POSITIONS, Protocol, Setup, run_trial
 
 SHAPES = ("sphere", "cylinder", "cuboid")
@@ -122,7 +122,7 @@ def shape_setup(shape: str, finger, protocol: Protocol | None = None, radius: fl
     """The Table 2 hand on ``shape`` (sphere, cylinder, cuboid) of the sphere's volume, at its optimal pose.
 
     Sphere: Table 2's contacts. Cylinder and cuboid (upright, proportions of
-    :func:`softgrasp.rig.hand.same_volume_shapes`): centred, contacts at mid-height (the
+    :func:`softgrasp.rig.shapes.same_volume_shapes`): centred, contacts at mid-height (the
     analogue of Table 2's near-equator contacts), the cuboid turned so that its faces
     face the fingers.
 
