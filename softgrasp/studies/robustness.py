@@ -156,6 +156,11 @@ def sobol_sentences(sob: dict) -> str:
     first = (("Read from the cache in data/generated/." if sob["cached"] else f"Computed in {sob['seconds']:.0f} s.")
              + f" Over the design the held-only reduction is {spread['mean']:.2f} % on average "
              f"(sd {spread['sd']:.2f} %).")
+    failed = sob.get("solver_failures")
+    trials = 2 * sob["n_evaluations"] * sob["trials"] * len(sob["masses_kg"])
+    first += (" No cone program of its trials went without an answer." if failed == 0 else
+              f" {failed} of its {trials:,} trial masses had no answer from the cone program after its retries; "
+              "they count in neither mean." if failed else "")
     lead = report.leading_sentences(sob["indices"]["mean_reduction_pct"], sob["ranges"])
     return "\n".join(report.wrap(s) for s in [first, *lead])
 

@@ -382,6 +382,10 @@ def test_every_figure_shows_at_three_quarters_of_its_width_and_no_page_shows_deb
             return true; }).length""")
         if clipped:
             problems.append(f"{name}: {clipped} table(s) wider than the page and not scrollable")
+        cut = page.evaluate("""() => Array.from(document.querySelectorAll('div.cell_input pre, div.cell_output pre'))
+            .filter(e => e.scrollWidth > e.clientWidth + 1).length""")
+        if cut:
+            problems.append(f"{name}: {cut} code cell(s) or output(s) wider than their box (cut off at the right)")
     page.close()
     assert not problems, "\n".join(problems[:30])
 
