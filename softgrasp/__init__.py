@@ -25,7 +25,7 @@ A house grouped by concept; dependencies flow one way, from the foundations up
   :mod:`softgrasp.fem.mesh`, :mod:`softgrasp.fem.loads`, :mod:`softgrasp.fem.contact`,
   :mod:`softgrasp.fem.rigid`, :mod:`softgrasp.fem.press`,
   :mod:`softgrasp.fem.model`, :mod:`softgrasp.fem.solver`, :mod:`softgrasp.fem.outputs`,
-  :mod:`softgrasp.fem.study`, :mod:`softgrasp.fem.sweep`, :mod:`softgrasp.fem.compare`; its 3D check:
+  :mod:`softgrasp.fem.study`, :mod:`softgrasp.fem.sweep`, :mod:`softgrasp.fem.records`, :mod:`softgrasp.fem.compare`; its 3D check:
   :mod:`softgrasp.fem.solid_mesh`, :mod:`softgrasp.fem.solid`, :mod:`softgrasp.fem.solid_contact`, :mod:`softgrasp.fem.solid_solver`,
   :mod:`softgrasp.fem.solid_probe`, :mod:`softgrasp.fem.solid_study`, :mod:`softgrasp.fem.solid_budget`,
   :mod:`softgrasp.fem.solid_cache`

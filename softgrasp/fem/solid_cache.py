@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from softgrasp import fingerprint, store
-from softgrasp.fem import solid, solid_contact, solid_mesh, solid_probe, solid_solver, solid_study, solver
+from softgrasp.fem import records, solid, solid_contact, solid_mesh, solid_probe, solid_solver, solid_study, solver
 from softgrasp.fem.solid_study import SolidCase, run
 from softgrasp.fem.sweep import GENERATED
 from softgrasp.finger import geometry
@@ -98,8 +98,7 @@ def load(case: SolidCase, cache_dir=GENERATED, fields: bool = True) -> dict | No
         return hit
     doc, z = hit
     doc["mesh"]["tets"], doc["mesh"]["reference"] = z["tets"], z["reference"]
-    doc["fields"] = [{"pressure": float(z[f"pressure_{i}"]), "points": z[f"points_{i}"].astype(float),
-                      "von_mises": z[f"von_mises_{i}"].astype(float)} for i in range(int(z["n_fields"]))]
+    doc["fields"] = records.fields_of(z)
     return doc
 
 
@@ -118,11 +117,7 @@ def save(case: SolidCase, result: dict, cache_dir=GENERATED) -> Path:
     pathlib.Path
     """
     arrays = {"tets": np.asarray(result["mesh"]["tets"], dtype=np.int32),
-              "reference": np.asarray(result["mesh"]["reference"]), "n_fields": len(result["fields"])}
-    for i, f in enumerate(result["fields"]):
-        arrays[f"pressure_{i}"] = f["pressure"]
-        arrays[f"points_{i}"] = np.asarray(f["points"], dtype=np.float32)
-        arrays[f"von_mises_{i}"] = np.asarray(f["von_mises"], dtype=np.float32)
+              "reference": np.asarray(result["mesh"]["reference"]), **records.field_arrays(result["fields"], np.float32)}
     mesh = {k: v for k, v in result["mesh"].items() if k not in ("tets", "reference")}
     payload = {"rows": result["rows"], "steps": result["steps"], "mesh": mesh, "limit_pa": result.get("limit_pa"),
                "timing": result.get("timing")}

@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from softgrasp import fingerprint, paper, parallel, store
-from softgrasp.fem import contact, kernels, loads, mesh, model, outputs, press, rigid, solver, study
+from softgrasp.fem import contact, kernels, loads, mesh, model, outputs, press, records, rigid, solver, study
 from softgrasp.fem.study import Case, run
 from softgrasp.finger import geometry
 from softgrasp.finger.mullins import OgdenRoxburgh
@@ -100,9 +100,7 @@ def load(case: Case, cache_dir=GENERATED) -> dict | None:
     if hit is None:
         return None
     doc, z = hit
-    n = int(z["n_fields"])
-    doc["fields"] = [{"pressure": float(z[f"pressure_{i}"]), "points": z[f"points_{i}"].astype(float),
-                      "von_mises": z[f"von_mises_{i}"].astype(float)} for i in range(n)]
+    doc["fields"] = records.fields_of(z)
     doc["mesh"]["triangles"], doc["mesh"]["reference"] = z["triangles"], z["reference"]
     return doc
 
@@ -119,11 +117,7 @@ def save(case: Case, result: dict, cache_dir=GENERATED) -> None:
     """
     mesh = {k: v for k, v in result["mesh"].items() if k not in ("triangles", "reference")}
     arrays = {"triangles": result["mesh"]["triangles"].astype(np.int32), "reference": result["mesh"]["reference"],
-              "n_fields": len(result["fields"])}
-    for i, f in enumerate(result["fields"]):
-        arrays[f"pressure_{i}"] = f["pressure"]
-        arrays[f"points_{i}"] = f["points"]
-        arrays[f"von_mises_{i}"] = f["von_mises"].astype(np.float32)
+              **records.field_arrays(result["fields"])}
     payload = {"rows": result["rows"], "steps": result["steps"], "mesh": mesh, "limit_pa": result.get("limit_pa"),
                "grasp_limit_n": result.get("grasp_limit_n"), "stopped": result.get("stopped", ""),
                "grasp_force_reached_n": result.get("grasp_force_reached_n")}
