@@ -26,7 +26,7 @@ import math
 import numpy as np
 from scipy import optimize
 
-from softgrasp import validate
+from softgrasp import paper, validate
 from softgrasp.finger.model import finger_model
 
 CALIBRATION_FACTOR = 0.3742
@@ -124,7 +124,7 @@ def calibrate(fe_rows, channel: str = "step", material="paper", max_angle_deg: f
             "points": [(p / 1e3, a, b) for p, a, b in zip(P, th, fit)]}
 
 
-def contact_capacity(pressure=80e3, radius=0.027, alpha=math.radians(91.65), material="paper", channel="step",
+def contact_capacity(pressure=80e3, radius=paper.RADIUS, alpha=math.radians(91.65), material="paper", channel="step",
                      **geometry) -> float:
     """Largest contact force (N) of the analytical finger at ``pressure`` (Pa, at most its own limit) on a sphere.
 

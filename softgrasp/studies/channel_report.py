@@ -26,9 +26,6 @@ from softgrasp.studies.report import wrap
 TABLE2_ALPHA = math.radians(91.65)
 """Table 2's contact angle (rad), where the capacity is evaluated."""
 
-CAPACITY_RADIUS = 0.027
-"""Radius (m) of the sphere of the capacity estimate: the paper's 54 mm sphere."""
-
 PRESSURES_KPA = (25.0, 45.0, 65.0, 75.0, 80.0)
 """The paper's pressures of Fig. 3 (kPa)."""
 
@@ -141,9 +138,9 @@ def _blocked(result) -> dict:
 
 def _capacity(blocked: dict) -> dict:
     fe = [r["blocked_force_n"] for r in blocked["rows"] if r["reached"]]
-    return {"default_n": compare.contact_capacity(80e3, CAPACITY_RADIUS, TABLE2_ALPHA),
+    return {"default_n": compare.contact_capacity(80e3, paper.RADIUS, TABLE2_ALPHA),
             "fe_blocked_n": max(fe) if fe else None, "sized": SIZED,
-            "sized_n": {f"{p}_kpa": compare.contact_capacity(p * 1e3, CAPACITY_RADIUS, TABLE2_ALPHA, **SIZED)
+            "sized_n": {f"{p}_kpa": compare.contact_capacity(p * 1e3, paper.RADIUS, TABLE2_ALPHA, **SIZED)
                         for p in (25, 80)}}
 
 
@@ -247,5 +244,5 @@ def sentences(d: dict) -> dict[str, str]:
     }.items()}
 
 
-__all__ = ["TABLE2_ALPHA", "CAPACITY_RADIUS", "PRESSURES_KPA", "GRASP_ASSUMPTION", "digest",
+__all__ = ["TABLE2_ALPHA", "PRESSURES_KPA", "GRASP_ASSUMPTION", "digest",
            "entries", "saved", "sentences"]
