@@ -41,7 +41,8 @@ import time
 
 
 from softgrasp.fem import solid_study
-from softgrasp.fem.study import PAPER_PRESSURES, Case, run, section_mesh
+from softgrasp.fem.case import PAPER_PRESSURES, Case
+from softgrasp.fem.study import run, section_mesh
 from softgrasp.studies import solid_check
 
 TARGET_S = {"default": 180.0, "quick": 30.0, "3d": 600.0}

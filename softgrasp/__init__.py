@@ -10,7 +10,7 @@ A house grouped by concept; dependencies flow one way, from the foundations up
   :mod:`softgrasp.parallel` (one ordered parallel map: process pool, dask, or in-process),
   :mod:`softgrasp.store` (atomic writes and verified cache records), :mod:`softgrasp.fingerprint`
   (library versions and code digests of a cached result)
-- :mod:`softgrasp.finger` the soft finger: :mod:`softgrasp.finger.geometry`,
+- :mod:`softgrasp.finger` the soft finger: :mod:`softgrasp.finger.geometry`, :mod:`softgrasp.finger.profile`,
   :mod:`softgrasp.finger.kinematics` (Eqs. 4-6), :mod:`softgrasp.finger.material`,
   :mod:`softgrasp.finger.yeoh` (Eqs. 1-3), :mod:`softgrasp.finger.presets`,
   :mod:`softgrasp.finger.beam`, :mod:`softgrasp.finger.model` (its methods in :mod:`softgrasp.finger.pose`,
@@ -24,7 +24,8 @@ A house grouped by concept; dependencies flow one way, from the foundations up
 - :mod:`softgrasp.fem` the finite-element finger: :mod:`softgrasp.fem.kernels`,
   :mod:`softgrasp.fem.mesh`, :mod:`softgrasp.fem.loads`, :mod:`softgrasp.fem.contact`,
   :mod:`softgrasp.fem.rigid`, :mod:`softgrasp.fem.press`,
-  :mod:`softgrasp.fem.model`, :mod:`softgrasp.fem.solver`, :mod:`softgrasp.fem.outputs`,
+  :mod:`softgrasp.fem.model`, :mod:`softgrasp.fem.assembly`, :mod:`softgrasp.fem.state`,
+  :mod:`softgrasp.fem.solver`, :mod:`softgrasp.fem.outputs`, :mod:`softgrasp.fem.case`, :mod:`softgrasp.fem.budget`,
   :mod:`softgrasp.fem.study`, :mod:`softgrasp.fem.sweep`, :mod:`softgrasp.fem.compare`; its 3D check:
   :mod:`softgrasp.fem.solid_mesh`, :mod:`softgrasp.fem.solid`, :mod:`softgrasp.fem.solid_contact`, :mod:`softgrasp.fem.solid_solver`,
   :mod:`softgrasp.fem.solid_probe`, :mod:`softgrasp.fem.solid_study`, :mod:`softgrasp.fem.solid_budget`,

@@ -39,7 +39,7 @@ FLOORS = {
 }
 """The floor of each foundation module and subpackage (its modules share it): the one-way order."""
 
-DOCSTRINGS_PENDING = set(['softgrasp.fem.model', 'softgrasp.fem.study', 'softgrasp.finger.geometry'])
+DOCSTRINGS_PENDING: set = set()
 """Modules whose public functions are still being given numpydoc Parameters sections (empty is the goal)."""
 
 TWINS_PENDING: set = set()

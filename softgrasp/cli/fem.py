@@ -22,7 +22,8 @@ import numpy as np
 
 from softgrasp import validate
 from softgrasp.cli.common import emit, number
-from softgrasp.fem import solid_budget, solid_cache, solid_contact, solid_study, study
+from softgrasp.fem import budget, solid_budget, solid_cache, solid_contact, solid_study
+from softgrasp.fem.case import SECTIONS, Case
 from softgrasp.fem import sweep as fsweep
 from softgrasp.finger.geometry import CHANNELS, FingerGeometry
 from softgrasp.store import atomic_path
@@ -59,7 +60,7 @@ def register(sub) -> None:
     p.add_argument("--pressure-kpa", type=number("pressure", "kPa"), nargs="+", default=[25.0, 45.0, 65.0, 75.0, 80.0],
                    metavar="P", help=f"ventilation pressures (kPa, {validate.RANGES['pressure'].text('kPa')}, ascending; "
                                      "default: the paper's 25 45 65 75 80)")
-    p.add_argument("--section", choices=study.SECTIONS, default="side-walls",
+    p.add_argument("--section", choices=SECTIONS, default="side-walls",
                    help="side-walls (default: the chambers' side walls as plane-stress layers), plane-strain "
                         "(no side walls: the soft bound) or 3d")
     p.add_argument("--units", type=number("positive", integer=True), default=None, metavar="N",
@@ -135,10 +136,10 @@ def _cases(args):
         for c in cases:  # the memory guard, before any work: a ValueError naming --mesh-size-mm, with the estimate
             solid_budget.check(c.finger_geometry(), c.mesh_size)
         return cases
-    cases = [study.Case(channel=c, pressures=tuple(p * 1e3 for p in P), mesh_size=h, quick=args.quick,
-                        section=args.section, units=units) for c in channels]
+    cases = [Case(channel=c, pressures=tuple(p * 1e3 for p in P), mesh_size=h, quick=args.quick,
+                  section=args.section, units=units) for c in channels]
     for c in cases:
-        study.check_memory(c, "--mesh-size-mm", 1e3, "mm")
+        budget.check_memory(c, "--mesh-size-mm", 1e3, "mm")
     return cases
 
 

@@ -25,7 +25,9 @@ self-contact of the outer boundary, its forces in the residual and its exact
 stiffness in the tangent.
 
 scikit-fem supplies the bases, quadrature and degrees of freedom; the element
-integrals are vectorised over all elements and scattered into one sparse matrix.
+integrals are vectorised over all elements and scattered into one sparse matrix
+(:mod:`softgrasp.fem.assembly`); what a state holds, its displacement, stresses and volume
+ratio, is read by :mod:`softgrasp.fem.state`.
 """
 
 from __future__ import annotations
@@ -33,14 +35,15 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import scipy.sparse as sp
 import skfem
 
 from softgrasp import validate
 from softgrasp.fem import kernels
+from softgrasp.fem.assembly import SectionAssembly
 from softgrasp.fem.contact import Contact, Surface
 from softgrasp.fem.loads import FacetPressure
 from softgrasp.fem.press import join
+from softgrasp.fem.state import SectionState
 from softgrasp.finger.presets import as_material
 
 
@@ -92,7 +95,7 @@ def _matrix_layout(G):
     return np.ascontiguousarray(G.transpose(3, 4, 0, 1, 2).reshape(e, q, a, 4))
 
 
-class SectionModel:
+class SectionModel(SectionAssembly, SectionState):
     """Residual and tangent of a finger section (SI units).
 
     ``mesh``: a skfem MeshTri; ``silicone``, ``bottom``, ``side_walls``: element
@@ -183,21 +186,25 @@ class SectionModel:
             eta, deta = self._eta(kernels.yeoh_energy(self.yeoh.coefficients, kernels.ddot(F, F) + J**-2.0 - 3)[0], 1)
         return (F, *kernels.yeoh_plane_stress(F, self.yeoh.coefficients, eta, deta))
 
-    def _scatter(self, blocks, R):
-        """Sum the element blocks ``(row dofs, col dofs, Ke)`` into a CSR matrix; the pattern is built once per set of blocks."""
-        key = tuple((id(rd), id(cd)) for rd, cd, _ in blocks)
-        if key not in self._patterns:
-            rows = np.concatenate([np.broadcast_to(rd.T[:, :, None], Ke.shape).ravel() for rd, cd, Ke in blocks])
-            cols = np.concatenate([np.broadcast_to(cd.T[:, None, :], Ke.shape).ravel() for rd, cd, Ke in blocks])
-            ij, where = np.unique(rows.astype(np.int64) * self.N + cols, return_inverse=True)
-            indptr = np.searchsorted(ij // self.N, np.arange(self.N + 1)).astype(np.int32)
-            self._patterns[key] = (indptr, (ij % self.N).astype(np.int32), where.ravel(), len(ij))
-        indptr, indices, where, nnz = self._patterns[key]
-        data = np.bincount(where, weights=np.concatenate([Ke.ravel() for _, _, Ke in blocks]), minlength=nnz)
-        return sp.csr_matrix((data, indices, indptr), shape=(self.N, self.N))
-
     def bottom_stress_after(self, x, dx):
-        """The bottom layer's stress of the linearised strain after the Newton step ``dx`` (for ``S_geo``)."""
+        """The bottom layer's stress of the linearised strain after the Newton step ``dx`` (for ``S_geo``).
+
+        The mixed-integration-point Newton (:func:`softgrasp.fem.kernels.svk`) takes it into the
+        next tangent's geometric part.
+
+        Parameters
+        ----------
+        x : numpy.ndarray
+            The state ``[u, p]`` before the step (m, Pa), shape ``(N,)``.
+        dx : numpy.ndarray
+            The Newton step, shape ``(N,)``.
+
+        Returns
+        -------
+        numpy.ndarray or None
+            Second Piola-Kirchhoff stress (Pa), shape ``(2, 2, ne, nq)`` over the bottom layer's
+            elements; None without a bottom layer.
+        """
         if self.bb is None:
             return None
         Gb = self._G["b"]
@@ -205,27 +212,33 @@ class SectionModel:
         dF = _es("ae,aijeq->ijeq", dx[: self.Nu][self.bb.element_dofs], Gb)
         return kernels.svk_linearised_stress(Fb, dF, self.lam_b, self.mu_b)
 
-    def _displacement_block(self, basis, key, P, A, scale, R, blocks, tangent):
-        """Add ``int G : P`` and its tangent ``int G : A : G`` (times ``scale``) over ``basis``'s elements."""
-        d, dx, Gm = basis.element_dofs, basis.dx, self._Gm[key]
-        ne, nq, nb, _ = Gm.shape
-        Pm = P.reshape(4, ne, nq).transpose(1, 2, 0)  # (e, q, ij)
-        np.add.at(R, d, scale * np.einsum("eqak,eqk,eq->ae", Gm, Pm, dx, optimize=True))
-        if tangent:
-            Am = A.reshape(4, 4, ne, nq).transpose(2, 3, 0, 1)  # (e, q, ij, kl)
-            B = np.matmul(Gm, Am) * (scale * dx)[:, :, None, None]  # (e, q, a, kl)
-            Ke = np.matmul(B.transpose(0, 2, 1, 3).reshape(ne, nb, nq * 4),
-                           Gm.transpose(0, 1, 3, 2).reshape(ne, nq * 4, nb))  # sum over q and kl
-            blocks.append((d, d, Ke))
-
     def residual(self, x, pressure=0.0, grasp=0.0, tangent=True, S_geo=None, split=False):
         """``(R, K, f_norm)``: residual (N/m), tangent (sparse CSR, or None) and the norm of the external load.
 
-        ``pressure`` (Pa) on the pressure facets, a follower load; ``grasp`` (Pa, the grasped
-        object's reaction) on the load facets: a follower contact pressure, or a dead load
-        in +y (``grasp_load``). Contact forces, if any, are internal forces. ``split``: ``K``
-        is the pair ``(K_body, K_contact)`` (``K_contact`` None without touching walls), so
-        that a solver can keep the body's fixed sparsity pattern.
+        Contact forces, if any, are internal forces.
+
+        Parameters
+        ----------
+        x : numpy.ndarray
+            The state ``[u, p]`` (m, Pa), shape ``(N,)``.
+        pressure : float
+            Ventilation pressure (Pa) on the pressure facets, a follower load.
+        grasp : float
+            The grasped object's reaction (Pa) on the load facets: a follower contact pressure,
+            or a dead load in +y (``grasp_load``).
+        tangent : bool
+            Also assemble ``K``; False leaves it None.
+        S_geo : numpy.ndarray, optional
+            The bottom layer's stress for its geometric tangent (:meth:`bottom_stress_after`).
+        split : bool
+            ``K`` is the pair ``(K_body, K_contact)`` (``K_contact`` None without touching walls),
+            so that a solver can keep the body's fixed sparsity pattern.
+
+        Returns
+        -------
+        tuple
+            ``R`` (N/m, shape ``(N,)``), ``K`` (CSR, the pair with ``split``, None without ``tangent``)
+            and ``f_norm`` (N/m).
         """
         R = np.zeros(self.N)
         blocks = []
@@ -259,39 +272,6 @@ class SectionModel:
         if split:
             return R, (K, Kc), math.sqrt(f2)
         return R, (K + Kc if Kc is not None else K), math.sqrt(f2)
-
-    def min_volume_ratio(self, x) -> float:
-        """Smallest ``J`` over the silicone's and the side walls' quadrature points (<= 0: an inverted element)."""
-        J = float(np.min(kernels.det(self._F(x[: self.Nu], self.ub, self._G["s"]))))
-        if self.sb is not None:
-            J = min(J, float(np.min(kernels.det(self._F(x[: self.Nu], self.sb, self._G["w"])))))
-        return J
-
-    def stresses(self, x) -> dict:
-        """Von Mises stress (Pa) at the quadrature points, with weights.
-
-        Keys: ``silicone``, ``silicone_dx`` (areas, m^2), ``W`` (virgin isochoric energy,
-        J/m^3), ``J``; ``bottom``; ``side`` and ``W_side`` (the side walls, plane stress).
-        """
-        F, p, P, A, J, JG, W, s33 = self._silicone(x)
-        out = {"silicone": kernels.von_mises(P, F, s33), "silicone_dx": self.ub.dx, "W": W, "J": J}
-        if self.bb is not None:
-            Fb = self._F(x[: self.Nu], self.bb, self._G["b"])
-            Pb, _, s33b, _ = kernels.svk(Fb, self.lam_b, self.mu_b)
-            out["bottom"] = kernels.von_mises(Pb, Fb, s33b)
-        if self.sb is not None:
-            Fw, Pw, _, Jw, Ww = self._side(x)
-            out["side"] = kernels.von_mises(Pw * Jw, Fw, 0.0 * Jw)  # sigma = P F^T (J_3D = 1)
-            out["W_side"] = Ww
-        return out
-
-    def point_basis(self) -> np.ndarray:
-        """The linear (P1) basis at the quadrature points of the reference triangle, ``(3, nq)``."""
-        return self._Phi[:, 0, :]
-
-    def displacement(self, x) -> np.ndarray:
-        """Displacement of the mesh vertices (m), shape ``(2, n_vertices)``."""
-        return x[: self.Nu][self.ub.nodal_dofs]
 
 
 __all__ = ["BULK_RATIO", "GRASP_LOADS", "SectionModel", "mullins_eta"]

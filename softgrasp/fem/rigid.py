@@ -23,7 +23,7 @@ as ``-f`` and the Newton tangent as its exact derivative
 rounded over ``eps * smooth`` (m of overlap), as in :mod:`softgrasp.fem.contact`.
 The Uzawa updates (:meth:`Circle.augment`) bring the deepest penetration below the
 solver's ``contact_tol``; a reported state has penetrated the circle by at most
-the study's contact tolerance (``softgrasp.fem.study.CONTACT_TOL``, 0.01 mm).
+the study's contact tolerance (``softgrasp.fem.case.CONTACT_TOL``, 0.01 mm).
 
 **Reaction.** The force of the circle on the finger is the sum of the nodal contact
 forces ``F = sum f`` (N/m, the section's forces are per unit width); the grasp force

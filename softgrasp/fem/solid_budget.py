@@ -18,7 +18,8 @@ import numpy as np
 import psutil
 
 from softgrasp import validate
-from softgrasp.finger.geometry import FingerGeometry, Profile
+from softgrasp.finger.geometry import FingerGeometry
+from softgrasp.finger.profile import Profile
 
 DOFS_PER_H3 = 14.4
 """P2/P1 degrees of freedom per ``h^3`` of silicone in the bulk (gmsh, Delaunay, optimised)."""

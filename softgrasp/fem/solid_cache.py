@@ -23,13 +23,13 @@ from softgrasp import fingerprint, store
 from softgrasp.fem import solid, solid_contact, solid_mesh, solid_probe, solid_solver, solid_study, solver
 from softgrasp.fem.solid_study import SolidCase, run
 from softgrasp.fem.sweep import GENERATED
-from softgrasp.finger import geometry
+from softgrasp.finger import geometry, profile
 
 
 SOLID_LIBRARIES = ("softgrasp", "numpy", "ngsolve", "netgen-mesher", "gmsh", "mkl")
 """The libraries whose versions key the cache."""
 
-SOLID_SOURCES = (solid, solid_contact, solid_mesh, solid_probe, solid_solver, solid_study, solver, geometry)
+SOLID_SOURCES = (solid, solid_contact, solid_mesh, solid_probe, solid_solver, solid_study, solver, geometry, profile)
 """The modules whose code keys the cache."""
 
 

@@ -56,39 +56,17 @@ positive towards the bending side, times the finger's width.
 from __future__ import annotations
 
 import math
-import os
-from dataclasses import asdict, dataclass, replace
+from dataclasses import replace
 
 import numpy as np
 
 from softgrasp import paper, parallel, validate
 from softgrasp.fem import mesh as fmesh
 from softgrasp.fem import outputs, press, solver
-from softgrasp.fem.model import BULK_RATIO, GRASP_LOADS, SectionModel
-from softgrasp.finger.geometry import CHANNELS, FingerGeometry
+from softgrasp.fem.budget import check_memory
+from softgrasp.fem.case import CONTACT_DEPTH, CONTACT_PENALTY, CONTACT_REPORT, CONTACT_TOL, Case
+from softgrasp.fem.model import SectionModel
 from softgrasp.finger.mullins import OgdenRoxburgh
-from softgrasp.finger.presets import as_material, preset
-
-PAPER_PRESSURES = (25e3, 45e3, 65e3, 75e3, 80e3)
-"""The paper's load cases (Pa), Section 2.2."""
-
-SECTIONS = ("side-walls", "plane-strain", "3d")
-"""The sections: the 2D section with side walls (default), the plane-strain soft bound, the 3D solid."""
-
-QUICK_MESH = 2.0e-3
-"""Element size of the quick mode (m)."""
-
-CONTACT_TOL = 0.01e-3
-"""Overlap of facing walls a reported state may show (m): the penalty's tolerance."""
-
-CONTACT_PENALTY = 1e9
-"""The contact penalty (Pa/m): 10 kPa of contact pressure overlaps 10 um before the augmented-Lagrangian updates."""
-
-CONTACT_DEPTH = 0.5e-3
-"""Deepest overlap taken as contact (m); a node further behind a wall is on the finger's far side."""
-
-CONTACT_REPORT = 3e-3
-"""Facing walls further apart than this (m) are not reported in ``min_gap_mm``."""
 
 SPHERE_RADIUS = paper.RADIUS
 """Radius (m) of the rigid circle of ``grasp_load="sphere"``: the paper's sphere radius, 54 mm, the circle the
@@ -99,119 +77,24 @@ carries about a third of the force at the same travel. No Case field holds it (s
 SPHERE_TRAVEL = 0.5
 """The sphere's longest travel, as a fraction of the finger's length: past it the press stops (``stopped`` says so)."""
 
-MEMORY_FRACTION = 0.5
-"""Largest share of the machine's memory a run may plan to use (the estimate of :func:`memory_estimate`)."""
-
-
-@dataclass(frozen=True)
-class Case:
-    """Every input of one finite-element run (SI units: Pa, m, N).
-
-    ``section``: one of :data:`SECTIONS`; ``units``: chamber units (None: all);
-    ``side_wall``: the side walls' thickness (m; None: the geometry's
-    ``wall_thickness``; 0 gives the plane-strain section).
-    """
-
-    channel: str = "step"
-    pressures: tuple = PAPER_PRESSURES
-    mesh_size: float | None = None
-    fillet_radius: float = fmesh.FILLET_RADIUS
-    quick: bool = False
-    material: str = "paper"
-    bulk_ratio: float = BULK_RATIO
-    grasp_force: float = 0.0
-    grasp_length: float = 0.01
-    grasp_load: str = "follower"
-    mullins_preconditioning: float = 0.0
-    blocked: bool = False
-    feed_channel: float = 0.0
-    geometry: tuple = ()  # (field, value) pairs changed from the default FingerGeometry
-    section: str = "side-walls"
-    units: int | None = None
-    side_wall: float | None = None
-
-    def __post_init__(self):
-        validate.choice("channel", self.channel, CHANNELS)
-        validate.choice("section", self.section, SECTIONS)
-        P = tuple(float(v) for v in np.atleast_1d(validate.check("pressure", self.pressures)))
-        if list(P) != sorted(P) or not P:
-            raise ValueError("pressure must be a non-empty ascending list, got " + ", ".join(f"{v:g}" for v in P))
-        object.__setattr__(self, "pressures", P)
-        h = self.mesh_size if self.mesh_size is not None else (QUICK_MESH if self.quick else fmesh.MESH_SIZE)
-        object.__setattr__(self, "mesh_size", float(validate.positive("mesh_size", h)))
-        validate.nonnegative("grasp_force", self.grasp_force)
-        validate.choice("grasp_load", self.grasp_load, GRASP_LOADS)
-        if self.grasp_force > 0 and len(P) != 1:
-            raise ValueError(f"pressure must be one value with a grasp load (it acts at that pressure), got {len(P)}")
-        validate.check("pressure", self.mullins_preconditioning, "mullins_preconditioning")
-        object.__setattr__(self, "geometry", tuple(sorted(dict(self.geometry).items())))
-        full = FingerGeometry(channel=self.channel, **dict(self.geometry))
-        if self.units is not None:
-            object.__setattr__(self, "units", full.with_units(self.units).n_chambers)
-        if self.side_wall is not None:
-            t = float(validate.in_range("side_wall", self.side_wall, 0.0, 0.5 * full.width * (1 - 1e-9), "m"))
-            object.__setattr__(self, "side_wall", t)
-
-    def finger_geometry(self):
-        g = FingerGeometry(channel=self.channel, **dict(self.geometry))
-        return g if self.units is None else g.with_units(self.units)
-
-    def side_wall_thickness(self) -> float:
-        """Thickness of each side wall (m): 0 in the plane-strain section."""
-        if self.section == "plane-strain":
-            return 0.0
-        return self.finger_geometry().wall_thickness if self.side_wall is None else self.side_wall
-
-    def settings(self) -> solver.NewtonSettings:
-        return solver.QUICK if self.quick else solver.NewtonSettings()
-
-    def inputs(self) -> dict:
-        """Everything the result depends on, resolved (for the cache key and the record)."""
-        g = self.finger_geometry()
-        silicone = as_material(self.material)
-        bottom = preset("table1-bottom")
-        return {"case": asdict(self), "geometry": asdict(g), "silicone": list(silicone.coefficients),
-                "bottom": [bottom.E, bottom.nu], "settings": asdict(self.settings()),
-                "contact": [CONTACT_TOL, CONTACT_PENALTY, CONTACT_DEPTH, CONTACT_REPORT]}
-
-
-def memory_estimate(case: Case) -> float:
-    """Planned memory (bytes) of a run: the sparse LU of the banded tangent dominates.
-
-    About 2.3 triangles per equilateral triangle of edge ``mesh_size`` over the section
-    (Triangle's quality refinement and the fillets), 4 displacement dofs per triangle,
-    and a band of about 5 dofs per element across the finger's height (RCM order).
-    """
-    g = case.finger_geometry()
-    prof = g.profile()
-    area = prof.silicone_area + (sum(prof.area(c) for c in prof.cavities) if case.side_wall_thickness() else 0.0)
-    n_el = 2.3 * area / (math.sqrt(3) / 4 * case.mesh_size**2)
-    band = 5.0 * 4.0 * g.height / case.mesh_size
-    return 16.0 * (4.0 * n_el) * band + 2e3 * n_el
-
-
-def _memory_limit() -> float:
-    try:
-        return MEMORY_FRACTION * os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
-    except (ValueError, OSError, AttributeError):  # pragma: no cover - not on POSIX
-        return MEMORY_FRACTION * 8 * 2**30
-
-
-def check_memory(case: Case, name: str = "mesh_size", scale: float = 1.0, unit: str = "m") -> None:
-    """Refuse a case whose :func:`memory_estimate` exceeds ``MEMORY_FRACTION`` of the machine's memory.
-
-    The error names ``name`` (``scale`` and ``unit`` convert the smallest allowed size for it).
-    """
-    need, have = memory_estimate(case), _memory_limit()
-    if need > have:
-        h = case.mesh_size * math.sqrt(need / have)  # the estimate scales like 1 / h^3; sqrt leaves margin
-        raise ValueError(f"{name} must be >= {h * scale:.3g} {unit} for this finger on this machine (a mesh of "
-                         f"{case.mesh_size * scale:g} {unit} needs about {need / 2**30:.1f} GiB, more than the "
-                         f"{have / 2**30:.1f} GiB a run may use), got {case.mesh_size * scale:g}")
-
 
 def section_mesh(case: Case) -> fmesh.FingerMesh:
-    """The meshed section of ``case``."""
+    """The meshed section of ``case``: its finger, element size, fillets, grasp length, feed channel and side walls.
+
+    Parameters
+    ----------
+    case : Case
+        A 2D case (``side-walls`` or ``plane-strain``).
+
+    Returns
+    -------
+    softgrasp.fem.mesh.FingerMesh
+
+    Raises
+    ------
+    ValueError
+        A ``3d`` case (the solid model's, :mod:`softgrasp.fem.solid_study`).
+    """
     if case.section == "3d":
         raise ValueError("section must be side-walls or plane-strain here (3d is the solid model's, not "
                          "available in this build), got '3d'")
@@ -240,6 +123,18 @@ def linear_response(case: Case, pressure: float = 10.0) -> float:
 
     A near-mechanism (the open-channel section) shows as a displacement orders of
     magnitude above that of the closed-cell finger.
+
+    Parameters
+    ----------
+    case : Case
+        The section (its pressures are not used; no contact).
+    pressure : float
+        The small test pressure (Pa), > 0.
+
+    Returns
+    -------
+    float
+        The largest vertex displacement (m).
     """
     fm = section_mesh(case)
     model, fixed = _build(case, fm, contact=False)
@@ -257,6 +152,20 @@ def blocked_force(fm, model, x) -> float:
     Positive towards the bending side (-y), as the analytical finger's blocked force.
     At the held dofs the residual ``R = f_int - f_ext`` is the support's reaction on
     the finger (+y when the finger pushes towards -y); the finger's push is its opposite.
+
+    Parameters
+    ----------
+    fm : softgrasp.fem.mesh.FingerMesh
+        The meshed section.
+    model : SectionModel
+        Its model, with the tip face held in y (a ``blocked`` case).
+    x : numpy.ndarray
+        A converged state ``[u, p]``.
+
+    Returns
+    -------
+    float
+        The blocked tip force (N): the per-width reaction (N/m) times the finger's width.
     """
     tip = model.basis().get_dofs(lambda X: X[0] > fm.geometry.length * (1 - 1e-9)).all("u^2")
     R = model.residual(x, tangent=False)[0]  # internal forces only (no load acts on the tip face)
@@ -264,7 +173,20 @@ def blocked_force(fm, model, x) -> float:
 
 
 def grasp_pressure(case: Case, geometry) -> float:
-    """The grasp load's contact pressure (Pa): ``grasp_force`` over the finger's width times ``grasp_length``."""
+    """The grasp load's contact pressure (Pa): ``grasp_force`` over the finger's width times ``grasp_length``.
+
+    Parameters
+    ----------
+    case : Case
+        Its ``grasp_force`` (N) and ``grasp_length`` (m).
+    geometry : FingerGeometry
+        The finger, for its ``width`` (m).
+
+    Returns
+    -------
+    float
+        The pressure (Pa).
+    """
     return case.grasp_force / (geometry.width * case.grasp_length)
 
 
@@ -327,14 +249,31 @@ OUTPUT_KEYS = ("bending_angle_deg", "bending_angle_chord_deg", "tip_x_mm", "tip_
 def run(case: Case, progress=False, keep_fields: bool = True) -> dict:
     """Run one :class:`Case`; returns ``{"rows", "steps", "mesh", "fields", "limit_pa", "stopped", ...}``.
 
-    ``steps``: ``(pressure Pa, Newton iterations, contact iterations)`` of every converged
-    load step (a grasp ramp's steps at the ventilation pressure).
-    ``fields`` (with ``keep_fields``): per pressure, the deformed vertex positions (m)
-    and the element-mean von Mises stress (Pa) for plotting; ``mesh``: triangles,
-    element counts and degrees of freedom. ``progress``: True for a bar on a terminal
-    (in kPa, advanced at every load step), or an object with ``update(kPa)``.
-    Raises ValueError for a case whose memory estimate exceeds the machine's share
-    (:func:`check_memory`).
+    Parameters
+    ----------
+    case : Case
+        Every input of the run.
+    progress : bool or object
+        True for a bar on a terminal (in kPa, advanced at every load step), or an object
+        with ``update(kPa)``; False is quiet.
+    keep_fields : bool
+        Keep ``fields``: per pressure, the deformed vertex positions (m) and the
+        element-mean von Mises stress (Pa) for plotting.
+
+    Returns
+    -------
+    dict
+        ``rows`` (one per pressure, the module docstring's keys); ``steps``: ``(pressure Pa,
+        Newton iterations, contact iterations)`` of every converged load step (a grasp ramp's
+        steps at the ventilation pressure); ``mesh``: triangles, element counts and degrees
+        of freedom; ``fields``; ``limit_pa`` and ``stopped`` where Newton gave out; the grasp
+        keys of a grasp case.
+
+    Raises
+    ------
+    ValueError
+        A case whose memory estimate exceeds the machine's share
+        (:func:`softgrasp.fem.budget.check_memory`), or a ``3d`` case.
     """
     check_memory(case)
     fm = section_mesh(case)
@@ -395,6 +334,5 @@ def run(case: Case, progress=False, keep_fields: bool = True) -> dict:
     return out
 
 
-__all__ = ["PAPER_PRESSURES", "SECTIONS", "QUICK_MESH", "SPHERE_RADIUS", "SPHERE_TRAVEL", "CONTACT_TOL",
-           "CONTACT_PENALTY", "CONTACT_DEPTH", "CONTACT_REPORT", "OUTPUT_KEYS", "Case", "run", "section_mesh",
-           "memory_estimate", "check_memory", "linear_response", "blocked_force", "grasp_pressure"]
+__all__ = ["SPHERE_RADIUS", "SPHERE_TRAVEL", "OUTPUT_KEYS", "run", "section_mesh", "linear_response", "blocked_force",
+           "grasp_pressure"]

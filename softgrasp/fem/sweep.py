@@ -1,6 +1,6 @@
 """Many finite-element runs: the one parallel map over cases, and a cache keyed by every input.
 
-:func:`sweep` runs a list of :class:`softgrasp.fem.study.Case` through
+:func:`sweep` runs a list of :class:`softgrasp.fem.case.Case` through
 :func:`softgrasp.parallel.map_ordered` (a process pool by default, one worker per core),
 with progress over the finished cases, or with ``step_progress`` over the load steps
 (kPa) of every case as they converge, from the pool's workers too. :func:`run_cached` keeps each result in
@@ -10,7 +10,7 @@ where the key is a SHA-256 of everything the result depends on: the case, the re
 geometry, the material coefficients, the solver settings, the Mullins parameters, the
 versions of softgrasp, numpy, scipy, scikit-fem and triangle, and the code of the modules
 that compute it (:data:`SOURCES`: the section's modules of :mod:`softgrasp.fem` and
-:mod:`softgrasp.finger.geometry`, as syntax trees: a moved import or an edited docstring keeps the key). A changed input gives a new key, so a stale result
+:mod:`softgrasp.finger.geometry` with :mod:`softgrasp.finger.profile`, as syntax trees: a moved import or an edited docstring keeps the key). A changed input gives a new key, so a stale result
 is never returned; a record that does not verify on read (truncated, edited) is recomputed.
 """
 
@@ -22,9 +22,12 @@ from pathlib import Path
 import numpy as np
 
 from softgrasp import fingerprint, paper, parallel, store
-from softgrasp.fem import contact, kernels, loads, mesh, model, outputs, press, rigid, solver, study
-from softgrasp.fem.study import Case, run
-from softgrasp.finger import geometry
+from softgrasp.fem import assembly, budget, contact, kernels, loads, mesh, model, outputs, press, rigid, solver, state
+from softgrasp.fem import study
+from softgrasp.fem import case as case_mod
+from softgrasp.fem.case import Case
+from softgrasp.fem.study import run
+from softgrasp.finger import geometry, profile
 from softgrasp.finger.mullins import OgdenRoxburgh
 
 GENERATED = paper.generated_dir()
@@ -33,7 +36,8 @@ GENERATED = paper.generated_dir()
 LIBRARIES = ("softgrasp", "numpy", "scipy", "scikit-fem", "triangle")
 """The libraries whose versions key the cache."""
 
-SOURCES = (kernels, mesh, model, solver, study, loads, contact, outputs, rigid, press, geometry)
+SOURCES = (kernels, mesh, model, assembly, state, solver, study, case_mod, budget, loads, contact, outputs, rigid, press,
+           geometry, profile)
 """The modules whose code keys the cache (the ones a result depends on)."""
 
 

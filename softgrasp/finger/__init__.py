@@ -1,7 +1,7 @@
 """The soft finger: its geometry, kinematics, materials, the analytical model and its ageing.
 
-Modules, one idea each: :mod:`~softgrasp.finger.geometry` (the PneuNet finger's dimensions,
-section quadrature and mid-plane profile), :mod:`~softgrasp.finger.kinematics` (the
+Modules, one idea each: :mod:`~softgrasp.finger.geometry` (the PneuNet finger's dimensions
+and section quadrature), :mod:`~softgrasp.finger.profile` (its mid-plane profile), :mod:`~softgrasp.finger.kinematics` (the
 constant-curvature arc, Eqs. (4)-(6)), :mod:`~softgrasp.finger.material` (the material
 interface and the strain-limiting layer), :mod:`~softgrasp.finger.yeoh` (the Yeoh silicone,
 Eqs. (1)-(3)), :mod:`~softgrasp.finger.presets` (the named materials),

@@ -25,7 +25,7 @@ no roof or wall of any channel is thinner than ``min_wall_thickness`` (checked
 at construction; :func:`thinnest_wall` measures it along the normal).
 :meth:`FingerGeometry.section_nodes`
 is the quadrature of the length-averaged section that the bending model of
-:mod:`softgrasp.finger` integrates over; :meth:`FingerGeometry.profile` returns the
+:mod:`softgrasp.finger` integrates over; :meth:`FingerGeometry.profile` (:mod:`softgrasp.finger.profile`) returns the
 longitudinal mid-plane section as polygons (silicone body, cavities, bottom layer)
 for the finite-element chapter (:mod:`softgrasp.fem`) to mesh. The profile uses x
 from base (0) to tip (L) and y up from the bottom face (the roof side is +y, i.e.
@@ -47,6 +47,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from softgrasp import validate
+from softgrasp.finger.profile import FingerProfile, ceiling_shape
 
 CHANNELS = ("step", "sine", "ramp")
 """Chamber ceiling shapes of Section 2.1: step-, sine- and ramp-function channels."""
@@ -63,52 +64,8 @@ _XI = 0.5 * (_GX + 1.0)
 _WXI = 0.5 * _WX
 
 
-def _ceiling(channel: str, xi):
-    """Cavity height over ``chamber_height`` at ``xi`` in [0, 1] along the chamber."""
-    xi = np.asarray(xi, dtype=float)
-    if channel == "step":
-        return np.ones_like(xi)
-    if channel == "sine":
-        return np.sin(np.pi * xi)
-    return xi
-
-
 @dataclass(frozen=True)
-class Profile:
-    """Longitudinal mid-plane section of a finger, as polygons (m), for meshing.
-
-    ``body``: the silicone's outer boundary, counter-clockwise, x from base (0) to tip
-    (L), y up from the finger's bottom face; it sits on ``bottom_layer``
-    (``[0, L] x [0, bottom_thickness]``, counter-clockwise). ``cavities``: one
-    counter-clockwise polygon per chamber, strictly inside ``body``; the pressure acts
-    on their boundaries. The feed channel that connects the chambers (it runs through
-    the floor, off the mid-plane) is not drawn.
-    """
-
-    body: np.ndarray
-    cavities: tuple
-    bottom_layer: np.ndarray
-
-    @staticmethod
-    def area(polygon) -> float:
-        """Signed area of a polygon (m^2; > 0 counter-clockwise), by the shoelace formula.
-
-        Parameters
-        ----------
-        polygon : array_like
-            Vertices (m), shape ``(n, 2)``, open (the last joins the first).
-        """
-        x, y = np.asarray(polygon, dtype=float).T
-        return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
-
-    @property
-    def silicone_area(self) -> float:
-        """Area of silicone in the section (m^2): the body less its cavities."""
-        return self.area(self.body) - sum(self.area(c) for c in self.cavities)
-
-
-@dataclass(frozen=True)
-class FingerGeometry:
+class FingerGeometry(FingerProfile):
     """A PneuNet finger (all lengths in m). See the module docstring for the layout and the defaults.
 
     ``height`` is the total height, bottom layer included; the floor under the
@@ -187,9 +144,25 @@ class FingerGeometry:
         return 0.5 * (self.length - self.n_chambers * self.pitch)
 
     def cavity_height(self, xi) -> np.ndarray:
-        """Cavity height (m) at ``xi`` in [0, 1] along a chamber (the channel's profile)."""
+        """Cavity height (m) at ``xi`` in [0, 1] along a chamber (the channel's profile).
+
+        Parameters
+        ----------
+        xi : array_like
+            Position along the cavity, from its base end (0) to its tip end (1).
+
+        Returns
+        -------
+        numpy.ndarray
+            ``chamber_height`` times :func:`~softgrasp.finger.profile.ceiling_shape` (m).
+
+        Raises
+        ------
+        ParameterError
+            ``xi`` outside ``[0, 1]``.
+        """
         xi = validate.in_range("xi", xi, 0.0, 1.0)
-        return self.chamber_height * _ceiling(self.channel, xi)
+        return self.chamber_height * ceiling_shape(self.channel, xi)
 
     def cavity_area(self) -> float:
         """Mean cavity cross-section over a chamber (m^2)."""
@@ -212,7 +185,22 @@ class FingerGeometry:
         return self.height - self.neutral_axis
 
     def with_(self, **changes) -> "FingerGeometry":
-        """A copy with some fields changed (validated again)."""
+        """A copy with some fields changed (validated again).
+
+        Parameters
+        ----------
+        **changes
+            Fields and their new values (m for lengths; ``channel``, ``n_chambers`` as at construction).
+
+        Returns
+        -------
+        FingerGeometry
+
+        Raises
+        ------
+        ValueError
+            A field the construction refuses (it names the field and its bound).
+        """
         return replace(self, **changes)
 
     def with_units(self, n: int) -> "FingerGeometry":
@@ -244,7 +232,7 @@ class FingerGeometry:
             xi, wxi = np.array([0.5]), np.array([1.0])
         else:
             xi, wxi = _XI, _WXI
-        h = self.chamber_height * _ceiling(self.channel, xi)
+        h = self.chamber_height * ceiling_shape(self.channel, xi)
         for hk, wk in zip(h, wxi):
             bands.append((yf, yf + hk, 2 * tw * frac * wk))  # side walls beside the cavity
             bands.append((yf + hk, H, w * frac * wk))  # the roof over the cavity, up to the unit's top
@@ -262,87 +250,6 @@ class FingerGeometry:
             s.append(y0 + half * (_GY + 1.0) - yn)
             wq.append(bw * half * _WY)
         return np.concatenate(s), np.concatenate(wq)
-
-    # the mid-plane section as polygons
-    def profile(self, n_per_chamber: int = 24, max_turn: float | None = None,
-                max_chord: float | None = None) -> Profile:
-        """The longitudinal mid-plane section as polygons (m), see :class:`Profile`.
-
-        ``n_per_chamber`` points, even in ``xi``, sample a curved ceiling (sine); straight
-        ones need none. With ``max_turn`` (rad) the curve is sampled by its turning
-        instead: each chord turns by at most ``max_turn`` and is at most ``max_chord``
-        (m) long, so the sharply curved crown of a tall sine chamber is resolved (the
-        finite-element mesh asks for this).
-        """
-        n_pts = validate.integer("n_per_chamber", n_per_chamber, 2)
-        if max_turn is not None:
-            max_turn = float(validate.in_range("max_turn", max_turn, 1e-3, 1.0, "rad"))
-            max_chord = float(validate.positive("max_chord", max_chord if max_chord is not None else self.pitch))
-        L, tb, H = self.length, self.bottom_thickness, self.height
-        yf, tw, hc = self.floor_top, self.wall_thickness, self.chamber_height
-        top = [(0.0, H), (self.cap_length, H)]
-        cavities = []
-        for i in range(self.n_chambers):
-            x0 = self.cap_length + i * self.pitch + 0.5 * self.gap
-            x1 = x0 + self.pitch - self.gap
-            c0, c1 = x0 + tw, x1 - tw
-            if self.gap > 0:
-                top += [(x0 - 0.5 * self.gap, yf), (x0, yf)]
-            top += [(x0, H), (x1, H)]  # every unit the same block: one outer contour for the channels
-            if self.gap > 0:
-                top += [(x1, yf), (x1 + 0.5 * self.gap, yf)]
-            if self.channel != "sine":
-                xi = np.array([0.0, 1.0])
-            elif max_turn is None:
-                xi = np.linspace(0.0, 1.0, n_pts + 1)
-            else:
-                xi = _sample_by_turning(c1 - c0, hc, max_turn, max_chord)
-            xs = c0 + xi * (c1 - c0)
-            hs = hc * _ceiling(self.channel, xi)
-            # cavity, counter-clockwise: along the floor, then back under the ceiling
-            ceiling = [(x, yf + h) for x, h in zip(xs[::-1], hs[::-1]) if h > 1e-12 * hc]
-            cavities.append(_clean([(c0, yf), (c1, yf)] + ceiling))
-        top += [(L - self.cap_length, H), (L, H)]
-        body = [(0.0, tb), (L, tb)] + top[::-1]
-        bottom = np.array([(0.0, 0.0), (L, 0.0), (L, tb), (0.0, tb)])
-        return Profile(body=_clean(body), cavities=tuple(cavities), bottom_layer=bottom)
-
-
-def _sample_by_turning(length, height, max_turn, max_chord, n_dense=4000) -> np.ndarray:
-    """Parameters ``xi`` in [0, 1] along the half-sine ceiling ``(length xi, height sin(pi xi))``.
-
-    Walks a dense sampling and starts a new chord when the tangent has turned by
-    ``max_turn`` (rad) or the chord has reached ``max_chord`` (m) since the last kept point.
-    """
-    xi = np.linspace(0.0, 1.0, n_dense + 1)
-    x, y = length * xi, height * np.sin(np.pi * xi)
-    phi = np.arctan2(height * np.pi * np.cos(np.pi * xi), length)  # tangent direction
-    keep, last = [0], 0
-    for i in range(1, n_dense):
-        if abs(phi[i] - phi[last]) >= max_turn or np.hypot(x[i] - x[last], y[i] - y[last]) >= max_chord:
-            keep.append(i)
-            last = i
-    keep.append(n_dense)
-    return xi[keep]
-
-
-def _clean(points) -> np.ndarray:
-    """Drop consecutive duplicate vertices and collinear middles of a closed polygon."""
-    pts = [np.asarray(p, dtype=float) for p in points]
-    out = []
-    for p in pts:
-        if not out or np.hypot(*(p - out[-1])) > 1e-12:
-            out.append(p)
-    if len(out) > 1 and np.hypot(*(out[0] - out[-1])) <= 1e-12:
-        out.pop()
-    keep = []
-    n = len(out)
-    for i in range(n):
-        a, b, c = out[i - 1], out[i], out[(i + 1) % n]
-        cross = (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0])
-        if abs(cross) > 1e-18:
-            keep.append(b)
-    return np.array(keep)
 
 
 def thinnest_wall(geometry: FingerGeometry, n: int = 400) -> float:
@@ -371,7 +278,7 @@ def thinnest_wall(geometry: FingerGeometry, n: int = 400) -> float:
     g = geometry
     xi = np.linspace(0.0, 1.0, validate.integer("n", n, 2) + 1)
     x = 0.5 * g.gap + g.wall_thickness + xi * g.cavity_length  # the cavity in the unit's frame
-    y = g.floor_top + g.chamber_height * _ceiling(g.channel, xi)
+    y = g.floor_top + g.chamber_height * ceiling_shape(g.channel, xi)
     x1 = g.pitch - 0.5 * g.gap
     return float(min(np.min(g.height - y), np.min(x - 0.5 * g.gap), np.min(x1 - x)))
 
@@ -387,4 +294,4 @@ mu = 0.5 near the paper's top pressure of 80 kPa. The default finger reaches abo
 0.84 N there and holds only up to about 150 g. The rig chapters and the channel
 chapter use this one geometry."""
 
-__all__ = ["CHANNELS", "N_HEIGHT", "N_ALONG", "Profile", "FingerGeometry", "thinnest_wall", "SIZED"]
+__all__ = ["CHANNELS", "N_HEIGHT", "N_ALONG", "FingerGeometry", "thinnest_wall", "SIZED"]

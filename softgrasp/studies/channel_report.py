@@ -17,6 +17,7 @@ import math
 
 from softgrasp import paper
 from softgrasp.fem import compare, study
+from softgrasp.fem.case import Case
 from softgrasp.finger.geometry import SIZED
 from softgrasp.studies import channel_claims as claims
 from softgrasp.studies import channels
@@ -116,7 +117,7 @@ def digest(runs: dict, quick: bool) -> dict:
 
 def _open_channel(results, quick: bool) -> dict:
     feed = channels.FEED_CHANNEL
-    lin = {name: study.linear_response(study.Case(quick=quick, feed_channel=f, section="plane-strain"), 10.0)
+    lin = {name: study.linear_response(Case(quick=quick, feed_channel=f, section="plane-strain"), 10.0)
            for name, f in (("open", feed), ("closed", 0.0))}
     return {"feed_channel_mm": feed * 1e3, "rows": [r["rows"][0] for r in results],
             "limits_kpa": [_kpa(r["limit_pa"]) for r in results],

@@ -1,6 +1,6 @@
 """The runs and tables of the channel chapter (Figs. 2-5), gathered into one sweep so that the pool gets them all at once.
 
-:func:`study_cases` lists every :class:`~softgrasp.fem.study.Case` of the chapter by
+:func:`study_cases` lists every :class:`~softgrasp.fem.case.Case` of the chapter by
 group; :func:`collect` runs them through :func:`softgrasp.fem.sweep.sweep` (cache
 first) and returns the results by group. Groups (the side-walls section unless named):
 
@@ -28,7 +28,7 @@ pressure), :func:`common_pressures`, :func:`at_common`, :func:`slope_ratio` and
 
 from __future__ import annotations
 
-from softgrasp.fem.study import PAPER_PRESSURES, Case
+from softgrasp.fem.case import PAPER_PRESSURES, Case
 from softgrasp.fem.sweep import sweep
 from softgrasp.finger.geometry import CHANNELS
 

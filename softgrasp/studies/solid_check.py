@@ -24,7 +24,7 @@ import numpy as np
 from softgrasp import store
 from softgrasp.fem import solid_budget, solid_cache, sweep
 from softgrasp.fem.solid_study import SolidCase
-from softgrasp.fem.study import Case
+from softgrasp.fem.case import Case
 from softgrasp.finger.geometry import FingerGeometry
 from softgrasp.studies.channels import CHECK_PRESSURES, CHECK_UNITS, study_cases
 

@@ -5,7 +5,7 @@ import json
 import pytest
 
 from softgrasp.cli import main
-from softgrasp.fem import solid_cache, study, sweep
+from softgrasp.fem import budget, solid_cache, sweep
 from softgrasp.cli import fem as cli_fem
 
 
@@ -75,7 +75,7 @@ def test_vtu_under_a_file_or_where_it_cannot_be_made_is_refused_before_any_work(
 
 
 def test_a_mesh_too_fine_for_the_machine_is_refused_with_an_estimate(capsys, cache, monkeypatch):
-    monkeypatch.setattr(study, "MEMORY_FRACTION", 1e-3)  # a machine with a few tens of MB to spare
+    monkeypatch.setattr(budget, "MEMORY_FRACTION", 1e-3)  # a machine with a few tens of MB to spare
     with pytest.raises(SystemExit) as exc:
         main(["fem", "--channel", "step", "--mesh-size-mm", "1", "--pressure-kpa", "1"])
     assert exc.value.code == 2

@@ -10,7 +10,8 @@ import triangle
 from softgrasp.fem import outputs, solver
 from softgrasp.fem.contact import gap_terms
 from softgrasp.fem.model import SectionModel
-from softgrasp.fem.study import CONTACT_DEPTH, CONTACT_PENALTY, CONTACT_REPORT, CONTACT_TOL, Case, _build, run
+from softgrasp.fem.case import CONTACT_DEPTH, CONTACT_PENALTY, CONTACT_REPORT, CONTACT_TOL, Case
+from softgrasp.fem.study import _build, run
 from softgrasp.fem.study import section_mesh
 
 

@@ -8,12 +8,16 @@ import skfem
 import triangle
 
 from softgrasp.finger import presets
-from softgrasp.fem import kernels
+from softgrasp.fem import budget, kernels
+from softgrasp.fem.assembly import SectionAssembly
+from softgrasp.fem.budget import check_memory, memory_estimate
 from softgrasp.fem.mesh import mesh_finger
 from softgrasp.finger.geometry import FingerGeometry
 from softgrasp.fem.model import SectionModel
 from softgrasp.fem.solver import NewtonSettings, Unreachable, newton, solve_path
-from softgrasp.fem.study import Case, run
+from softgrasp.fem.state import SectionState
+from softgrasp.fem.case import Case
+from softgrasp.fem.study import run
 
 YEOH = presets.preset("paper")
 
@@ -63,6 +67,39 @@ def test_patch_test_reproduces_a_homogeneous_deformation():
     assert np.allclose(x[: model.Nu], exact, atol=1e-12)
     J = np.linalg.det(Fbar)
     assert np.allclose(x[model.p_dofs], model.K * (J - 1), rtol=1e-8)  # p = K (J - 1): uniform
+
+
+def test_the_assembled_tangent_is_the_residuals_derivative_and_the_state_reads_a_homogeneous_stretch():
+    poly = np.array([[0, 0], [0.01, 0], [0.012, 0.008], [0.003, 0.011]], float)
+    mesh = _mesh(poly, 4e-6)
+    bottom = mesh.boundary_facets()[:3]
+    model = SectionModel(mesh, np.arange(mesh.t.shape[1]), pressure_facets=bottom, silicone_material=YEOH)
+    assert isinstance(model, SectionAssembly) and isinstance(model, SectionState)
+    rng = np.random.default_rng(2)
+    x, d, e = 1e-4 * rng.standard_normal(model.N), rng.standard_normal(model.N), 1e-7
+    x[model.Nu:] *= 1e8  # p on the scale of a stress (Pa)
+    d[model.Nu:] *= 1e8
+    R, K, _ = model.residual(x, 2e3)
+    fd = (model.residual(x + e * d, 2e3, tangent=False)[0] - model.residual(x - e * d, 2e3, tangent=False)[0]) / (2 * e)
+    np.testing.assert_allclose(K @ d, fd, rtol=1e-5, atol=1e-6 * np.abs(fd).max())
+    K0 = model.residual(x, 0.0)[1]  # no follower load: a hyperelastic body's tangent is symmetric
+    assert abs(K0 - K0.T).max() <= 1e-9 * abs(K0).max()
+    Fbar = np.diag([1.1, 0.95])  # a homogeneous stretch, read back by the state queries
+    y = np.zeros(model.N)
+    X = model.basis().doflocs
+    y[: model.Nu] = np.where(np.arange(model.Nu) % 2 == 0, ((Fbar - np.eye(2)) @ X)[0], ((Fbar - np.eye(2)) @ X)[1])
+    np.testing.assert_allclose(model.displacement(y), (Fbar - np.eye(2)) @ mesh.p, atol=1e-15)
+    assert model.min_volume_ratio(y) == pytest.approx(1.1 * 0.95, rel=1e-12)
+    np.testing.assert_allclose(model.stresses(y)["J"], 1.1 * 0.95, rtol=1e-12)
+
+
+def test_the_memory_estimate_grows_like_the_cube_of_the_refinement_and_names_the_flag(monkeypatch):
+    coarse, fine = Case(mesh_size=2e-3), Case(mesh_size=1e-3)
+    assert 7.0 < memory_estimate(fine) / memory_estimate(coarse) < 8.0  # the banded LU's 1/h^3 over the assembly's 1/h^2
+    check_memory(coarse)  # fits
+    monkeypatch.setattr(budget, "MEMORY_FRACTION", 1e-6)
+    with pytest.raises(ValueError, match=r"^--mesh-size-mm must be >= [0-9.]+ mm for this finger .* got 1$"):
+        check_memory(fine, "--mesh-size-mm", 1e3, "mm")
 
 
 @pytest.mark.parametrize("stretch", [1.3, 2.0])

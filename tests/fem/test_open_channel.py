@@ -7,8 +7,8 @@ from softgrasp.fem import solver
 from softgrasp.fem.mesh import WEB, mesh_finger, open_cavity
 from softgrasp.finger.geometry import FingerGeometry
 from softgrasp.fem.model import SectionModel
-from softgrasp.fem.study import QUICK_MESH  # the channel study's quick element size (m)
-from softgrasp.finger.geometry import Profile
+from softgrasp.fem.case import QUICK_MESH  # the channel study's quick element size (m)
+from softgrasp.finger.profile import Profile
 
 CHANNEL = 1e-3  # feed channel height (m)
 

@@ -10,7 +10,8 @@ from softgrasp.fem import press, solver, sweep
 from softgrasp.fem.contact import Surface
 from softgrasp.fem.model import SectionModel
 from softgrasp.fem.rigid import Circle, circle_contact, circle_gaps
-from softgrasp.fem.study import CONTACT_DEPTH, CONTACT_PENALTY, CONTACT_REPORT, CONTACT_TOL, Case, run
+from softgrasp.fem.case import CONTACT_DEPTH, CONTACT_PENALTY, CONTACT_REPORT, CONTACT_TOL, Case
+from softgrasp.fem.study import run
 
 B, H = 10e-3, 5e-3  # the block (m)
 FLAT = 1e4  # a circle this large (m) is flat over the block: 1e-9 m of gap variation (its gaps round off at ~2e-12 m)

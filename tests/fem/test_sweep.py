@@ -4,7 +4,7 @@ import concurrent.futures as cf
 import json
 
 from softgrasp.fem import sweep
-from softgrasp.fem.study import Case
+from softgrasp.fem.case import Case
 
 
 def test_cache_returns_the_same_result_and_a_changed_input_recomputes(tmp_path):

@@ -2,9 +2,11 @@
 
 import math
 
+import numpy as np
 import pytest
 
-from softgrasp.finger.geometry import CHANNELS, FingerGeometry, Profile, thinnest_wall
+from softgrasp.finger.geometry import CHANNELS, FingerGeometry, thinnest_wall
+from softgrasp.finger.profile import Profile, ceiling_shape
 
 
 @pytest.mark.parametrize("channel", CHANNELS)
@@ -28,3 +30,13 @@ def test_the_minimum_wall_thickness_is_checked_and_with_units_cuts_the_finger():
     with pytest.raises(ValueError, match="units must be"):
         FingerGeometry().with_units(11)
     assert math.isclose(thinnest_wall(FingerGeometry(channel="sine")), FingerGeometry().wall_thickness)
+
+
+@pytest.mark.parametrize("channel", CHANNELS)
+def test_the_ceiling_averages_to_the_cavity_area(channel):
+    g = FingerGeometry(channel=channel)
+    t, w = np.polynomial.legendre.leggauss(20)
+    xi = 0.5 * (t + 1.0)
+    mean = float(np.sum(0.5 * w * ceiling_shape(channel, xi)))  # exact for the step and ramp, to 1e-15 for the sine
+    assert g.cavity_area() == pytest.approx(g.cavity_width * g.chamber_height * mean, rel=1e-13)
+    np.testing.assert_array_equal(g.cavity_height(xi), g.chamber_height * ceiling_shape(channel, xi))

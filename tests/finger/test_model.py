@@ -15,8 +15,9 @@ from softgrasp.finger import material as M
 from softgrasp.finger.forces import FingerForces
 from softgrasp.finger.model import FingerModel, finger_model
 from softgrasp.finger.pose import FingerPose, to_fig14
+from softgrasp.finger.profile import Profile
 from softgrasp.finger.stress import FingerStress
-from softgrasp.finger.geometry import CHANNELS, FingerGeometry, Profile
+from softgrasp.finger.geometry import CHANNELS, FingerGeometry
 
 channels = st.sampled_from(CHANNELS)
 silicones = st.sampled_from(presets.SILICONES)

@@ -1,6 +1,6 @@
 """The channel chapter's runs: every group, every channel, the paper's grasp force."""
 
-from softgrasp.fem.study import PAPER_PRESSURES
+from softgrasp.fem.case import PAPER_PRESSURES
 from softgrasp.studies import channels
 
 
