@@ -24,7 +24,7 @@ from dataclasses import asdict
 import numpy as np
 
 from softgrasp import fingerprint, paper, store, validate
-from softgrasp.finger import forces, geometry, material, pose, presets, stress
+from softgrasp.finger import forces, geometry, material, pose, presets, profile, stress
 from softgrasp.finger import model as finger_mod
 from softgrasp.grasp import conic, hold, matrix
 from softgrasp.rig import experiments as exp
@@ -76,8 +76,8 @@ NAMES = tuple(f.name for f in FACTORS)
 OUTPUTS = ("mean_reduction_pct", "mean_reduction_censored_pct")
 """The two outputs of :func:`reduction`: held-only, and failures counted at the pressure limit (%)."""
 
-MODULES = (finger_mod, forces, pose, stress, geometry, material, presets, exp, hand, placement, shapes, hold, conic,
-           matrix, pneumatics, protocol, red)
+MODULES = (finger_mod, forces, pose, stress, geometry, profile, material, presets, exp, hand, placement, shapes, hold,
+           conic, matrix, pneumatics, protocol, red)
 """The modules whose source a result of :func:`reduction` depends on (the cache key of a study)."""
 
 
