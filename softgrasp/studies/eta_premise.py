@@ -9,13 +9,11 @@ m, masses in kg, forces in N, eta in m^3, angles in rad unless a key says ``_deg
 
 from __future__ import annotations
 
-import textwrap
-
 import numpy as np
 
 from softgrasp import paper, validate, verdict
 from softgrasp.grasp import force, ga, matrix
-from softgrasp.studies import eta_force, rules
+from softgrasp.studies import eta_force, report, rules
 
 
 def setup(radius_mm: float, alpha_range_deg, mass_g: float, masses_g, mus, n_random: int, quick: bool) -> dict:
@@ -196,7 +194,7 @@ def random_scatter(s: dict, eta_opt, mu: float, seed: int, progress: bool) -> di
 
 
 def scatter_sentence(r: dict, n_grasps: int) -> str:
-    """What :func:`random_scatter` found, in lines of at most 100 characters.
+    """What :func:`random_scatter` found, wrapped to :data:`~softgrasp.studies.report.LINE_WIDTH`.
 
     Parameters
     ----------
@@ -209,11 +207,11 @@ def scatter_sentence(r: dict, n_grasps: int) -> str:
     -------
     str
     """
-    return textwrap.fill(
+    return report.wrap(
         f"{r['n_beat']} of the {r['n_hold']} random grasps that hold ({100 * r['beats']:.1f} %) need less force than "
         f"the eta-optimal grasp ({r['f_opt']:.3g} N); {r['rank'].failing} of {n_grasps} cannot hold at all. "
         f"Spearman rho = {r['rank'].rho:.2f} over the {r['n_hold']} that hold, {r['rho_all']:.2f} over all "
-        f"{n_grasps} with those that cannot hold ranked worst.", 100)
+        f"{n_grasps} with those that cannot hold ranked worst.")
 
 
 def claims(s: dict, o: dict, family: dict, r: dict, masses_g, alpha_range_deg, force_tol: float) -> list[dict]:

@@ -11,14 +11,12 @@ Pa, energies in J/m^3, reductions and losses as fractions.
 
 from __future__ import annotations
 
-import textwrap
-
 import numpy as np
 
 from softgrasp import paper, validate
 from softgrasp.finger import aging
 from softgrasp.finger.model import finger_model
-from softgrasp.studies import eta_force, rules
+from softgrasp.studies import eta_force, report, rules
 
 ALTERNATIVE_ALPHA_DEG = (90.0, 180.0)
 """The second random-position distribution: every contact uniform over the lower hemisphere (deg)."""
@@ -266,7 +264,7 @@ def same_cycles(fm: dict, reference_kpa: float, r: float, quick: bool) -> dict:
                 p_high=reference, p_low=P_low, r=r)
 
 
-def same_cycles_sentence(c: dict, b: float, width: int = 100) -> str:
+def same_cycles_sentence(c: dict, b: float, width: int = report.LINE_WIDTH) -> str:
     """The lives at both pressures and the losses after the same cycles, wrapped to ``width`` characters.
 
     Parameters
@@ -283,7 +281,7 @@ def same_cycles_sentence(c: dict, b: float, width: int = 100) -> str:
     str
     """
     hi, lo = c["life_high"], c["life_low"]
-    return textwrap.fill(
+    return report.wrap(
         f"Life at {c['p_high'] / 1e3:g} kPa: {hi:.3g} cycles, at {c['p_low'] / 1e3:.2f} kPa: {lo:.3g} cycles "
         f"(illustrative N0, W0; ratio {lo / hi:.3f} for b = {b:g}). After {hi:.3g} cycles: "
         f"D = {c['D_high'][-1]:.3f} at the higher pressure, {c['D_low'][-1]:.3f} at the lower.", width)

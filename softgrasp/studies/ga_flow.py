@@ -6,9 +6,8 @@ initial population evaluated, at most the offspring (all but the elite) evaluate
 
 from __future__ import annotations
 
-import textwrap
-
 from softgrasp.grasp import ga
+from softgrasp.studies import report
 
 
 def logbook_check(cfg, generations: int, seed: int = 1, radius: float = 0.054) -> dict:
@@ -35,10 +34,10 @@ def logbook_check(cfg, generations: int, seed: int = 1, radius: float = 0.054) -
     gens, nevals = run.logbook.select("gen"), run.logbook.select("nevals")
     matches = (gens == list(range(generations + 1)) and nevals[0] == cfg.population
                and max(nevals[1:]) <= cfg.population - cfg.elite)
-    sentence = textwrap.fill(
+    sentence = report.wrap(
         f"{len(gens)} logbook lines for {generations} generations: the initial population ({nevals[0]} evaluations) "
         f"and one line per generation ({min(nevals[1:])}-{max(nevals[1:])} evaluations each, of "
-        f"{cfg.population - cfg.elite} offspring)", 100)
+        f"{cfg.population - cfg.elite} offspring)")
     return dict(gens=gens, nevals=nevals, matches=bool(matches), sentence=sentence)
 
 

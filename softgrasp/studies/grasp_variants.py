@@ -9,16 +9,13 @@ unless a key says ``_deg``; lengths in m, masses in kg, eta in m^3, forces in N.
 
 from __future__ import annotations
 
-import textwrap
-
 import numpy as np
 
 from softgrasp import paper
 from softgrasp.grasp import ga
 from softgrasp.grasp import matrix as grasp_matrix
-from softgrasp.studies import rules
+from softgrasp.studies import report, rules
 from softgrasp.studies.optimal_grasp import max_normal_force
-from softgrasp.studies.report import LINE_WIDTH
 
 HOLD_BOUNDS_DEG = ((0.0, 90.0), (91.65, 180.0), (0.0, 180.0), (0.0, 60.0))
 """The alpha bounds (deg) where Eq. (19)'s hold constraints are tried (the first one only when quick)."""
@@ -76,7 +73,7 @@ def printed_vs_corrected(radius: float, alpha_range_deg, beta_range_deg, seed: i
 
 
 def printed_sentences(cmp: dict) -> str:
-    """What :func:`printed_vs_corrected` found, in sentences of at most :data:`LINE_WIDTH` characters.
+    """What :func:`printed_vs_corrected` found, in sentences of at most :data:`softgrasp.studies.report.LINE_WIDTH` characters.
 
     Parameters
     ----------
@@ -96,7 +93,7 @@ def printed_sentences(cmp: dict) -> str:
              f"{100 * np.abs(rel).max():.1f} %.",
              f"Optimum with the printed G in the same bounds: eta = {bp.fitness:.10g} (corrected: "
              f"{cmp['eta_square']:.10g}), alphas {np.round(np.rad2deg(bp.alpha), 2)}"]
-    return "\n".join(textwrap.fill(s, LINE_WIDTH) for s in lines)
+    return report.paragraphs(lines)
 
 
 def objectives(radius: float, mass: float, mu: float, seed: int, size: dict,
@@ -196,7 +193,7 @@ def hold_sentences(hold: dict, mu: float) -> str:
               + ("no grasp of the bound [0, 60] satisfies Eq. (19); the finding holds for every "
                  f"mu < {mu_lift:.3f}, and from mu = {mu_lift:.3f} on such grasps can hold."
                  if mu < mu_lift else f"grasps of the bound [0, 60] can hold (mu >= {mu_lift:.3f})."))
-    return "\n".join(textwrap.fill(s, LINE_WIDTH) for s in (first, second))
+    return report.paragraphs((first, second))
 
 
 def multi_finger(radius: float, seed: int, two_samples: int, counts=range(3, 9)) -> dict:

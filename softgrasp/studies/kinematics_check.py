@@ -9,12 +9,11 @@ curvature, composition and the straight-finger limit. Lengths in m, curvatures i
 
 from __future__ import annotations
 
-import textwrap
-
 import numpy as np
 
 from softgrasp import validate
 from softgrasp.finger import kinematics
+from softgrasp.studies import report
 
 GAUSS_POINTS = 64
 """Gauss-Legendre points of the integral of the rotating tangent along the arc."""
@@ -151,7 +150,7 @@ def straight_finger_sentences(checks: dict, count: int, length: float) -> str:
              "length).",
              f"Eq. (5) as printed at k = 0 gives x' = {literal_at_zero}; kinematics.tip_position gives "
              f"{kinematics.tip_position(0.0, length)} m (the straight finger)."]
-    return "\n".join(textwrap.fill(s, 100) for s in lines)
+    return report.paragraphs(lines)
 
 
 def extra(checks: dict, k_model, length: float, count: int) -> dict:

@@ -10,8 +10,6 @@ Yeoh model it names (:func:`eq3_comparison`), the analytical finger with each to
 
 from __future__ import annotations
 
-import textwrap
-
 import numpy as np
 
 from softgrasp import paper, validate
@@ -20,6 +18,7 @@ from softgrasp.finger import presets
 from softgrasp.finger.geometry import FingerGeometry
 from softgrasp.finger.model import FingerModel
 from softgrasp.finger.yeoh import Yeoh
+from softgrasp.studies import report
 
 BEYOND = "beyond the model's range"
 """The table text of a bending angle above the pressure where the finger model stops."""
@@ -119,13 +118,13 @@ def stiffness_ratios(sil: dict, bottom) -> dict:
     Returns
     -------
     dict
-        ``paper_over_ecoflex``, ``bottom_over_paper`` and their ``sentence`` (at most 100 characters a line).
+        ``paper_over_ecoflex``, ``bottom_over_paper`` and their ``sentence`` (wrapped to :data:`~softgrasp.studies.report.LINE_WIDTH`).
     """
     e_ratio = sil["paper"].initial_modulus / sil["ecoflex-00-30"].initial_modulus
     b_ratio = bottom.E / sil["paper"].initial_modulus
-    sentence = textwrap.fill(f"The paper's silicone is {e_ratio:.1f} times stiffer than the Ecoflex 00-30 preset at "
+    sentence = report.wrap(f"The paper's silicone is {e_ratio:.1f} times stiffer than the Ecoflex 00-30 preset at "
                              f"small strain; the bottom layer is {b_ratio:.0f} times stiffer than the paper's "
-                             "silicone.", 100)
+                             "silicone.")
     return dict(paper_over_ecoflex=e_ratio, bottom_over_paper=b_ratio, sentence=sentence)
 
 
@@ -156,7 +155,7 @@ def eq3_comparison(yeoh, lam) -> dict:
              float(yeoh.energy(lam2, mode)) / 1e6, float(printed.energy(lam2, mode)) / 1e6,
              100 * np.abs(diff[mode]).max()] for mode in mat.MODES]
     planar_gap = np.abs(printed.nominal_stress(lam, "planar") - yeoh.nominal_stress(lam, "planar")).max()
-    sentence = "\n".join([
+    sentence = report.paragraphs([
         f"Small strain: E0 = {yeoh.initial_modulus / 1e6:.4f} MPa (Yeoh) and {printed.initial_modulus / 1e6:.4f} MPa "
         f"(printed), both 6 C10 = {6 * yeoh.C10 / 1e6:.4f} MPa.",
         f"Planar tension: largest difference {planar_gap:.3g} Pa over the whole range "
@@ -262,7 +261,7 @@ def bending_findings(models: dict, pressures, p_max: float, target_angle: float)
              f"{float(m_eco.pressure_for_angle(target_angle)) / 1e3:.2f} kPa, against "
              f"{float(m_paper.pressure_for_angle(target_angle)) / 1e3:.1f} kPa with the paper's silicone."]
     return dict(gap_printed_deg=gap, ecoflex_max_pressure=m_eco.max_pressure,
-                sentence="\n".join(textwrap.fill(s, 100) for s in lines))
+                sentence=report.paragraphs(lines))
 
 
 def summary_rows(ratios: dict, findings: dict) -> list[list]:

@@ -10,15 +10,13 @@ in Pa unless a key says ``_mpa``, angles in rad unless a key says ``_deg``.
 
 from __future__ import annotations
 
-import textwrap
-
 import numpy as np
 
 from softgrasp import paper, validate, verdict
 from softgrasp.finger import aging
 from softgrasp.finger.geometry import CHANNELS
 from softgrasp.finger.model import finger_model
-from softgrasp.studies.report import LINE_WIDTH
+from softgrasp.studies import report
 
 
 def fingers(material: str, preconditioning: float, r: float, m: float, beta: float) -> dict:
@@ -216,7 +214,7 @@ def channel_ranking(channels: dict, pressures) -> dict:
 
 
 def ranking_sentences(rank: dict) -> str:
-    """What :func:`channel_ranking` found, in lines of at most :data:`LINE_WIDTH` characters.
+    """What :func:`channel_ranking` found, in lines of at most :data:`softgrasp.studies.report.LINE_WIDTH` characters.
 
     Parameters
     ----------
@@ -232,7 +230,7 @@ def ranking_sentences(rank: dict) -> str:
              f"and the {rank['least_stress']} channel has the lowest roof-fibre stress. Fig. 3 (FE): the step "
              "channel does both.",
              "Roof-fibre stress per degree of bend at the paper's pressures (MPa/deg): " + per]
-    return "\n".join(textwrap.fill(s, LINE_WIDTH) for s in lines)
+    return report.paragraphs(lines)
 
 
 def _at(model, p) -> float:

@@ -10,15 +10,13 @@ unless a key says ``_deg``; lengths in m, masses in kg, eta in m^3, forces in N.
 
 from __future__ import annotations
 
-import textwrap
-
 import numpy as np
 
 from softgrasp import paper, validate
 from softgrasp.grasp import force as grasp_force
 from softgrasp.grasp import ga
 from softgrasp.grasp import matrix as grasp_matrix
-from softgrasp.studies.report import LINE_WIDTH
+from softgrasp.studies import report
 
 SWEEP_DEG = ((0.0, 90.0), (0.0, 180.0), (0.0, 91.65), (91.65, 180.0), (90.0, 180.0), (80.0, 100.0))
 """The alpha bounds (deg) of the bounds sweep: which of them reproduces Table 2?"""
@@ -287,7 +285,7 @@ def optimum_gaps(opt: dict, ref: dict) -> dict:
 
 
 def gap_sentences(gaps: dict) -> str:
-    """The two sentences of :func:`optimum_gaps`, wrapped to :data:`LINE_WIDTH` characters.
+    """The two sentences of :func:`optimum_gaps`, wrapped to :data:`softgrasp.studies.report.LINE_WIDTH` characters.
 
     Parameters
     ----------
@@ -303,7 +301,7 @@ def gap_sentences(gaps: dict) -> str:
              f"Our best configuration: relative gap {gaps['best']:.1e} to the square "
              f"after {gaps['best_nevals']} evaluations; the paper's settings: median gap "
              f"{gaps['paper']:.1e} after {gaps['paper_nevals']} evaluations."]
-    return "\n".join(textwrap.fill(s, LINE_WIDTH) for s in lines)
+    return report.paragraphs(lines)
 
 
 def bounds_sweep(radius: float, beta_range_deg, seed: int, sweep=SWEEP_DEG) -> dict:

@@ -11,7 +11,6 @@ three claims (:func:`claims`). Masses in kg, pressures in kPa where a key says s
 from __future__ import annotations
 
 import math
-import textwrap
 
 import numpy as np
 
@@ -156,7 +155,7 @@ def height_scatter(r: dict) -> dict:
 
 
 def interval_text(r: dict, masses_g) -> str:
-    """:func:`softgrasp.studies.report.interval_sentence` for :func:`run`'s statistics, wrapped to 100 characters.
+    """:func:`softgrasp.studies.report.interval_sentence` for :func:`run`'s statistics, wrapped to :data:`~softgrasp.studies.report.LINE_WIDTH`.
 
     Parameters
     ----------
@@ -169,7 +168,7 @@ def interval_text(r: dict, masses_g) -> str:
     -------
     str
     """
-    return textwrap.fill(report.interval_sentence(r["stats"], masses_g), 100)
+    return report.wrap(report.interval_sentence(r["stats"], masses_g))
 
 
 def _at_every_mass(t):

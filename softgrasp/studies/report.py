@@ -32,6 +32,23 @@ def wrap(sentence: str, width: int = LINE_WIDTH) -> str:
     return textwrap.fill(sentence, width)
 
 
+def paragraphs(sentences, width: int = LINE_WIDTH) -> str:
+    """Each of ``sentences`` wrapped by :func:`wrap`, one after the other on new lines.
+
+    Parameters
+    ----------
+    sentences : iterable of str
+        The sentences (each starts a new line).
+    width : int
+        Widest line (characters).
+
+    Returns
+    -------
+    str
+    """
+    return "\n".join(wrap(s, width) for s in sentences)
+
+
 def pct(v: float) -> str:
     """``v`` as a whole percentage, '42 %'.
 
@@ -172,4 +189,4 @@ def baseline_sentence(value: float, trials: int, per_seed: dict, per_seed_trials
             + ("is the trials' sampling noise." if inside else "is more than their sampling noise explains."))
 
 
-__all__ = ["LINE_WIDTH", "wrap", "pct", "leading_sentences", "bound_text", "interval_sentence", "baseline_sentence"]
+__all__ = ["LINE_WIDTH", "wrap", "paragraphs", "pct", "leading_sentences", "bound_text", "interval_sentence", "baseline_sentence"]

@@ -8,14 +8,13 @@ masses of gas in kg. Everything here is simulated.
 
 from __future__ import annotations
 
-import textwrap
-
 import numpy as np
 
 from softgrasp import validate
 from softgrasp.rig import experiments
 from softgrasp.rig.pneumatics import Pneumatics
 from softgrasp.rig.system import Rig
+from softgrasp.studies import report
 
 
 def setup(finger_name: str, polytropic: float) -> tuple:
@@ -109,7 +108,7 @@ def summary(tr, rig, contacts, set_pressure_kpa: float, hold_s: float, release_s
              f"While the valves are closed the chambers hold {settled.min() / 1e3:.3f}-{settled.max() / 1e3:.3f} kPa "
              f"for a set pressure of {p_set / 1e3:g} kPa."]
     return dict(settled=settled, reach=reach, t_switch=t_switch, balance=balance, rows=rows,
-                sentences="\n".join(textwrap.fill(s, 100) for s in lines))
+                sentences=report.paragraphs(lines))
 
 
 def extra(s: dict, contacts) -> dict:

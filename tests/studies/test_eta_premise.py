@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from softgrasp.grasp import ga
-from softgrasp.studies import eta_premise
+from softgrasp.studies import eta_premise, report
 
 
 @pytest.fixture(scope="module")
@@ -47,7 +47,7 @@ def test_the_force_is_proportional_to_the_mass_and_the_eta_optimum_is_not_the_fo
     np.testing.assert_allclose(np.sort(np.rad2deg(o["by_force"][0.3].alpha)), 120.0, atol=1.0)  # the band's edge
     r = eta_premise.random_scatter(s, eta_opt, 0.5, 0, progress=False)
     assert r["rank"].rho < 0 and 0 < r["beats"] < 1
-    assert all(len(line) <= 100 for line in eta_premise.scatter_sentence(r, s["n_grasps"]).splitlines())
+    assert all(len(line) <= report.LINE_WIDTH for line in eta_premise.scatter_sentence(r, s["n_grasps"]).splitlines())
     tilt = eta_premise.tilted(s, eta_opt, eta_premise.cup_and_cap(s)[0]["cup, alpha = 150 deg"], 0.5, True)
     claims = eta_premise.claims(s, o, tilt["family"], r, [100.0, 300.0], [60.0, 120.0], 0.05)
     assert claims[0]["id"] == "eta-max-min-force" and claims[0]["verdict"] == "differs"

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from softgrasp.studies import fatigue_claims, fatigue_life
+from softgrasp.studies import fatigue_claims, fatigue_life, report
 
 
 @pytest.fixture(scope="module")
@@ -47,7 +47,7 @@ def test_after_the_same_cycles_the_lower_pressure_has_lost_less(fm):
     c = fatigue_life.same_cycles(fm, 80.0, 0.1305, quick=True)
     assert c["life_low"] > c["life_high"] and c["D_high"][-1] == pytest.approx(0.15)
     assert c["D_low"][-1] == pytest.approx(0.15 * c["life_high"] / c["life_low"])  # linear accumulation
-    assert all(len(line) <= 100 for line in fatigue_life.same_cycles_sentence(c, 2.0).splitlines())
+    assert all(len(line) <= report.LINE_WIDTH for line in fatigue_life.same_cycles_sentence(c, 2.0).splitlines())
     curves = fatigue_life.extension_curves(fm["original"], 80e3, [25e3], 0.1305, [2.0], 2.0, quick=True)
     assert np.all(np.diff(curves["by_b"][2.0]) > 0)  # more reduction, more life
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from softgrasp.finger.model import finger_model
-from softgrasp.studies import kinematics_check
+from softgrasp.studies import kinematics_check, report
 
 L = 0.1
 
@@ -18,7 +18,7 @@ def test_eq6_is_a_consistent_rigid_transform_at_rounding_level():
     assert len(checks) == 12
     assert max(checks.values()) < 1e-12  # m for positions, - for rotations
     text = kinematics_check.straight_finger_sentences(checks, ks.size, L)
-    assert "x' = nan" in text and all(len(line) <= 100 for line in text.splitlines())
+    assert "x' = nan" in text and all(len(line) <= report.LINE_WIDTH for line in text.splitlines())
     assert kinematics_check.summary_rows(checks)[1][1] == 12
 
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from softgrasp.finger import presets
-from softgrasp.studies import materials
+from softgrasp.studies import materials, report
 
 P = np.array([25.0, 45.0, 65.0, 75.0, 80.0]) * 1e3
 
@@ -28,7 +28,7 @@ def test_the_presets_and_their_moduli(sil):
     assert rows[-1][5] == pytest.approx(6.5e6)  # Table 1: 6.5 GPa in kPa
     r = materials.stiffness_ratios(sil, bottom)
     assert r["paper_over_ecoflex"] == pytest.approx(0.11e6 / 8.4e3, rel=1e-9)
-    assert max(len(line) for line in r["sentence"].splitlines()) <= 100
+    assert max(len(line) for line in r["sentence"].splitlines()) <= report.LINE_WIDTH
     names = [row[0] for row in materials.paper_rows("table1_bottom_layer.csv")]
     assert len(names) == 3
 
@@ -41,6 +41,7 @@ def test_eq3_as_printed_agrees_in_planar_tension_and_at_small_strain(sil):
     assert np.all(eq3["ratio_minus_one"]["equibiaxial"] > -1e-12)  # stiffer equibiaxially
     assert eq3["energy_lambda2"]["corrected"] == pytest.approx(0.300, abs=5e-4)  # the errata's numbers
     assert eq3["energy_lambda2"]["printed"] == pytest.approx(0.251, abs=5e-4)
+    assert all(len(line) <= report.LINE_WIDTH for line in eq3["sentence"].splitlines())
 
 
 def test_the_ecoflex_finger_curls_below_the_papers_pressures(sil):

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from softgrasp.studies import mullins_bending as mb
+from softgrasp.studies import report
 
 P = np.array([25.0, 45.0, 65.0, 75.0, 80.0]) * 1e3  # the paper's pressures (Pa)
 
@@ -46,7 +47,7 @@ def test_the_channel_ranking_follows_the_bend(fingers):
     assert not rank["step_least_stress"]  # the stress follows the bend: the step is the most stressed
     per = list(rank["per_degree"].values())
     assert max(per) / min(per) == pytest.approx(1.0, rel=0.05)  # the same stress at the same bend
-    assert all(len(line) <= 100 for line in mb.ranking_sentences(rank).splitlines())
+    assert all(len(line) <= report.LINE_WIDTH for line in mb.ranking_sentences(rank).splitlines())
 
 
 def test_the_claims_and_the_curve_points(fingers):

@@ -5,7 +5,7 @@ import pytest
 
 from softgrasp import paper
 from softgrasp.grasp import matrix
-from softgrasp.studies import grasp_variants, optimal_grasp, optimal_grasp_claims
+from softgrasp.studies import grasp_variants, optimal_grasp, optimal_grasp_claims, report
 
 A = paper.RADIUS
 
@@ -50,7 +50,7 @@ def test_the_hemisphere_optimum_is_the_equatorial_square(quick_optimum):
     assert abs(gaps["best"]) < 1e-9  # the best configuration reaches 32 A^3
     np.testing.assert_allclose(np.rad2deg(quick_optimum["best"].alpha), 90.0, atol=1e-3)
     assert 0 < gaps["table2_square"] < 0.01 and gaps["table2_tetrahedron"] > gaps["table2_square"]
-    assert max(len(line) for line in optimal_grasp.gap_sentences(gaps).splitlines()) <= 100
+    assert max(len(line) for line in optimal_grasp.gap_sentences(gaps).splitlines()) <= report.LINE_WIDTH
     assert optimal_grasp.square_bound(quick_optimum, ref) == ref["eta_square"]
 
 
@@ -68,7 +68,7 @@ def test_the_printed_g_agrees_where_all_alphas_are_equal_and_not_elsewhere():
     for corrected, printed in cmp["eta"].values():  # Table 2, the square, the tetrahedron
         assert printed == pytest.approx(corrected, rel=1e-9)
     assert np.max(np.abs(cmp["rel"])) > 0.01  # general grasps differ
-    assert all(len(line) <= 100 for line in grasp_variants.printed_sentences(cmp).splitlines())
+    assert all(len(line) <= report.LINE_WIDTH for line in grasp_variants.printed_sentences(cmp).splitlines())
 
 
 def test_eq19_leaves_the_hemisphere_optimum_unchanged_and_the_lift_threshold_is_cot_60():

@@ -5,6 +5,7 @@ import math
 import pytest
 
 from softgrasp.studies import position_trials as pt
+from softgrasp.studies import report
 
 PARAMS = dict(masses_g=[100, 300], trials=100, seed=1, seeds=10, resamples=50, finger_name="sized", mu=0.5,
               mu_sd=0.05, offset_mm=5.0, height_mm=10.0, yaw_deg=45.0, position_error_mm=0.5, yaw_error_deg=1.0,
@@ -35,7 +36,7 @@ def test_the_pooled_run_and_its_tables(r):
     assert [row[0] for row in seeds] == [1, 2, "pooled"]
     hs = pt.height_scatter(r)
     assert hs["mass_g"] == 300.0 and hs["height_mm"].size == r["n_trials"]
-    assert all(len(line) <= 100 for line in pt.interval_text(r, PARAMS["masses_g"]).splitlines())
+    assert all(len(line) <= report.LINE_WIDTH for line in pt.interval_text(r, PARAMS["masses_g"]).splitlines())
 
 
 def test_the_claims(r):

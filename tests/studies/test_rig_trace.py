@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from softgrasp.studies import rig_trace
+from softgrasp.studies import report, rig_trace
 
 
 @pytest.fixture(scope="module")
@@ -20,7 +20,7 @@ def test_the_chambers_settle_at_the_set_pressure_and_the_gas_balances(traced):
     assert all(0 < t < 0.9 for t in s["reach"])  # s to 95 % of the set pressure, well before the hold
     assert abs(s["balance"]) < 1e-3  # isothermal: the gas bookkeeping closes
     assert len(s["rows"]) == rig.n_fingers and s["t_switch"][0] >= 0.05
-    assert all(len(line) <= 100 for line in s["sentences"].splitlines())
+    assert all(len(line) <= report.LINE_WIDTH for line in s["sentences"].splitlines())
     extra = rig_trace.extra(s, contacts)
     assert extra["simulated"] is True and len(extra["settled_kpa"]) == 4
     with pytest.raises(ValueError, match="set_pressure_kpa"):

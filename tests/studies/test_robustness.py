@@ -14,7 +14,7 @@ def test_the_scans_find_three_different_optima():
     assert a["eta"] == pytest.approx(90.0, abs=2.0)  # eta is best at the equator for four equal contacts
     rows = robustness.scan_rows(scan, opt)
     assert rows[0][1] == a["eta"] and rows[1][2] is None
-    assert all(len(line) <= 100 for line in robustness.scan_sentence(scan).splitlines())
+    assert all(len(line) <= report.LINE_WIDTH for line in robustness.scan_sentence(scan).splitlines())
     with pytest.raises(ValueError, match="scan_mass_g"):
         robustness.scans(experiments.make_finger("sized"), -1.0, 0.5, [78.0, 110.0], 0.5, quick=True)
 
