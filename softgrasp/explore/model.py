@@ -19,6 +19,7 @@ from softgrasp.finger.geometry import SIZED
 from softgrasp.finger.model import FingerModel, finger_model
 from softgrasp.grasp import force, ga, inputs, matrix, quality
 from softgrasp.rig.experiments import SHAPES
+from softgrasp.studies import report
 
 LAYOUTS = ("symmetric", "free")
 EPSILON_NORMS = ("l1", "l1+linf")
@@ -307,9 +308,33 @@ def summary_html(outcome: Outcome) -> str:
     return f'<table class="sg-explore">{body}</table>{note}'
 
 
+def summary_text(outcome: Outcome) -> str:
+    """The outputs of :func:`summary_html` as printed lines, in the paper's units (N, kPa).
+
+    Parameters
+    ----------
+    outcome : Outcome
+        What :func:`evaluate` found.
+
+    Returns
+    -------
+    str
+        eta, epsilon L1, the minimum grasp force and whether it holds, then the pressure per
+        finger, in lines of at most :data:`softgrasp.studies.report.LINE_WIDTH` characters; or
+        the refusal's message.
+    """
+    if outcome.message:
+        return report.wrap(outcome.message)
+    kpa = ", ".join("unreachable" if not np.isfinite(p) else f"{p / 1e3:.1f}" for p in outcome.pressures)
+    force_text = f"{outcome.min_force:.4f} N" if outcome.feasible else "infeasible"
+    return report.paragraphs([f"eta = {outcome.eta:.6g} m^3, epsilon (L1) = {outcome.epsilon_l1:.4f}, "
+                              f"minimum grasp force = {force_text}, holds: {outcome.holds}",
+                              f"pressure per finger (kPa): {kpa or '-'}"])
+
+
 def _esc(text: str) -> str:
     return text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
 
 
 __all__ = ["LAYOUTS", "Settings", "Outcome", "symmetric_layout", "default_finger", "finger_pressures",
-           "evaluate", "optimise", "summary_html"]
+           "evaluate", "optimise", "summary_html", "summary_text"]

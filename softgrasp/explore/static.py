@@ -18,6 +18,7 @@ import numpy as np
 from softgrasp import paper, parallel, validate
 from softgrasp.explore import model as explore
 from softgrasp.grasp import force, matrix
+from softgrasp.studies import report
 from softgrasp.viz import grasp as draw
 
 N_FINGERS = 4
@@ -152,6 +153,27 @@ def grid(quick: bool = False, progress: bool = False) -> dict:
             "spread": spreads.tolist(), "mu": mus.tolist(), "eta": eta.tolist(),
             "force_per_kg": [[[None if math.isnan(v) else round(v, 6) for v in r] for r in p] for p in per_kg],
             "finger": lines, "geometry": geometry, "g": paper.G_EARTH}
+
+
+def grid_sentence(data: dict) -> str:
+    """Where :func:`grid` computed ``data`` and how many force problems it solved, wrapped.
+
+    Parameters
+    ----------
+    data : dict
+        :func:`grid`.
+
+    Returns
+    -------
+    str
+        Lines of at most :data:`softgrasp.studies.report.LINE_WIDTH` characters.
+    """
+    res = data["resolution"]
+    spans = [f"{key} {res[key][0]:g}-{res[key][1]:g}{unit} in steps of {res[key][2]:g}"
+             for key, unit in (("tilt", " deg"), ("spread", " deg"), ("mu", ""))]
+    n = len(data["tilt"]) * len(data["spread"]) * len(data["mu"])
+    return report.wrap(f"Precomputed at build time by softgrasp.explore.static.grid over {spans[0]}, "
+                       f"{spans[1]}, {spans[2]} ({n} force problems).")
 
 
 def lookup(data: dict, tilt_deg: float, spread_deg: float, mu: float, mass_kg: float) -> dict:

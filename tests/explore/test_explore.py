@@ -12,6 +12,7 @@ from softgrasp.explore import model as explore
 from softgrasp.explore import static as explore_static
 from softgrasp.explore import widgets
 from softgrasp.grasp import force, matrix
+from softgrasp.studies import report
 
 A = 0.054
 G = paper.G_EARTH
@@ -146,6 +147,10 @@ def test_the_static_page_values_are_the_live_values_at_grid_points():
             assert math.isnan(got["pressure"]) or not np.all(np.isfinite(live.pressures))
     html = explore_static.page_html(data)
     assert "../_static/vendor/plotly/plotly.min.js" in html and "http" not in html
+    text = explore_static.grid_sentence(data)
+    n = len(data["tilt"]) * len(data["spread"]) * len(data["mu"])
+    assert f"({n} force problems)" in text and "softgrasp.explore.static.grid" in text
+    assert all(len(line) <= report.LINE_WIDTH for line in text.splitlines())
 
 
 def test_the_static_pressure_line_is_the_finger_model():
@@ -164,3 +169,7 @@ def test_the_explorer_opens_on_table2s_grasp_that_holds_its_300_g():
     out = explore.evaluate(s)
     assert out.holds and out.feasible and np.all(np.isfinite(out.pressures))
     assert out.pressure <= explore.default_finger().max_pressure
+    text = explore.summary_text(out)
+    assert f"minimum grasp force = {out.min_force:.4f} N" in " ".join(text.split())
+    assert all(len(line) <= report.LINE_WIDTH for line in text.splitlines())
+    assert "infeasible" in explore.summary_text(explore.evaluate(explore.Settings(tilt=math.radians(30))))
