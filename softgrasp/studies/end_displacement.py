@@ -10,14 +10,13 @@ pressures in Pa.
 
 from __future__ import annotations
 
-import textwrap
-
 import numpy as np
 from scipy import optimize
 
 from softgrasp import validate, verdict
 from softgrasp.finger.model import finger_model
 from softgrasp.finger.pose import to_fig14
+from softgrasp.studies import report
 
 MM_PER_M = 1e3
 """Millimetres in a metre."""
@@ -97,6 +96,22 @@ def trajectory_check(d: dict, points: int = 60) -> tuple:
     return arcs, float(dev)
 
 
+def trajectory_sentence(deviation: float) -> str:
+    """What :func:`trajectory_check` found, wrapped to :data:`~softgrasp.studies.report.LINE_WIDTH`.
+
+    Parameters
+    ----------
+    deviation : float
+        The largest distance between an arc's end and ``end_displacement``'s (m).
+
+    Returns
+    -------
+    str
+    """
+    return report.wrap("The drawn arcs end where end_displacement puts the end: largest deviation "
+                       f"{deviation:.1e} m.")
+
+
 def equal_bend() -> float:
     """The bend (rad) at which a constant-curvature finger's end moves as far along itself as across.
 
@@ -129,7 +144,7 @@ def findings(d: dict) -> str:
              f"reaches {np.degrees(theta_max):.1f} deg.",
              f"Over (0, {d['p_start_kpa']:g}] kPa: smallest y = {float(ys[1:].min()) * MM_PER_M:.4f} mm (at "
              f"{Ps[1] / 1e3:.3g} kPa: y = {ys[1] * MM_PER_M:.4f} mm, x = {d['xs'][1] * MM_PER_M:.2e} mm); y is never negative."]
-    return "\n".join(textwrap.fill(s, 100) for s in lines)
+    return report.paragraphs(lines)
 
 
 def claims(d: dict) -> list[dict]:
@@ -191,4 +206,4 @@ def extra(d: dict) -> dict:
                 swapped_axes_claim_holds=bool(np.all(np.abs(d["x"][in_range]) < np.abs(d["y"][in_range]))))
 
 
-__all__ = ["MM_PER_M", "displacements", "rows", "trajectory_check", "equal_bend", "findings", "claims", "extra"]
+__all__ = ["MM_PER_M", "displacements", "rows", "trajectory_check", "trajectory_sentence", "equal_bend", "findings", "claims", "extra"]

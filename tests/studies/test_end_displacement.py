@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from softgrasp.studies import end_displacement as ed
+from softgrasp.studies import report
 
 
 @pytest.fixture(scope="module")
@@ -20,6 +21,13 @@ def test_the_end_moves_sideways_more_than_along_the_finger(d):
     assert all(r[3] < 1 for r in swapped)
 
 
+def test_the_drawn_arcs_end_where_the_end_displacement_is(d):
+    arcs, dev = ed.trajectory_check(d)
+    assert arcs.shape[0] == len(d["P"]) and dev < 1e-9  # two routes to the same end (m)
+    text = ed.trajectory_sentence(dev)
+    assert f"{dev:.1e} m." in text and all(len(line) <= report.LINE_WIDTH for line in text.splitlines())
+
+
 def test_the_equal_bend_solves_its_equation():
     t = ed.equal_bend()
     assert t - np.sin(t) == pytest.approx(1 - np.cos(t)) and 2.0 < t < 2.5
@@ -33,6 +41,6 @@ def test_the_claims(d):
     assert "holds at every pressure" in claims["end-y-smaller-than-x"]["note"]
     extra = ed.extra(d)
     assert extra["swapped_axes_claim_holds"] is True and extra["min_y_start_mm"] > 0
-    assert all(len(line) <= 100 for line in ed.findings(d).splitlines())
+    assert all(len(line) <= report.LINE_WIDTH for line in ed.findings(d).splitlines())
     with pytest.raises(ValueError, match="p_start_kpa"):
         ed.displacements("paper", "step", [25.0], 80.0, -1.0, 11)
