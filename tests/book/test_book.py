@@ -13,12 +13,17 @@ import importlib.util
 import re
 from pathlib import Path
 
+import nbformat
 import pytest
 import yaml
 
-from softgrasp.book import runner
+from softgrasp.book import chapter, runner
+from softgrasp.studies import report
 
 BOOK = runner.ROOT / "book"
+CODE_BOX = 80
+"""Characters a code cell's or an output's box shows at a 1280 px viewport (measured: 81)."""
+HIDDEN_TAGS = {"remove-input", "remove-cell"}
 
 
 def _offline_module():
@@ -94,6 +99,36 @@ def test_scan_finds_network_loads_and_ignores_links_and_comments(tmp_path):
     found = offline.scan(tmp_path)
     assert len(found) == 4, found
     assert not any("doi.org" in f or "c.example" in f for f in found)
+
+
+def _long_code_lines(nb) -> list[tuple[int, str]]:
+    """``(cell index, line)`` of every line wider than :data:`CODE_BOX` in a code cell the book shows."""
+    out = []
+    for i, cell in enumerate(nb.cells):
+        hidden = (HIDDEN_TAGS & set(cell.metadata.get("tags", []))
+                  or cell.metadata.get("mystnb", {}).get("remove_code_source"))
+        if cell.cell_type == "code" and not hidden:
+            out += [(i, line) for line in cell.source.splitlines() if len(line) > CODE_BOX]
+    return out
+
+
+def test_the_code_line_scan_finds_shown_lines_only():
+    long = "x = " + "1 + " * 20 + "1"
+    cells = [nbformat.v4.new_code_cell(long), nbformat.v4.new_markdown_cell(long),
+             nbformat.v4.new_code_cell(long, metadata={"tags": ["remove-input"]}),
+             nbformat.v4.new_code_cell(long, metadata={"tags": ["hide-input"]}),
+             nbformat.v4.new_code_cell(long, metadata={"mystnb": {"remove_code_source": True}}),
+             nbformat.v4.new_code_cell("x = 1\n" + long[:CODE_BOX])]
+    assert _long_code_lines(nbformat.v4.new_notebook(cells=cells)) == [(0, long), (3, long)]
+
+
+def test_every_shown_code_line_of_the_chapters_fits_its_box():
+    assert report.LINE_WIDTH <= CODE_BOX  # printed sentences fit the output's box too
+    names = runner.read_index(runner.NOTEBOOKS_DIR / runner.INDEX_NAME)
+    found = {name: _long_code_lines(chapter.read_source(chapter.source_path(runner.NOTEBOOKS_DIR, name)))
+             for name in names}
+    wide = [f"{name} cell {i}: {len(line)} characters" for name, lines in found.items() for i, line in lines]
+    assert not wide, wide
 
 
 def test_config_loads_mathjax_and_widgets_from_the_vendored_folder():
