@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import importlib.util
 import re
+from html.parser import HTMLParser
 from pathlib import Path
 
 import nbformat
@@ -22,7 +23,7 @@ from softgrasp.studies import report
 
 BOOK = runner.ROOT / "book"
 CODE_BOX = 80
-"""Characters a code cell's or an output's box shows at a 1280 px viewport (measured: 81)."""
+"""Widest line of a code cell or an output: its box at a 1280 px viewport holds 81-83 (book/_static/softgrasp.css)."""
 HIDDEN_TAGS = {"remove-input", "remove-cell"}
 
 
@@ -110,6 +111,57 @@ def _long_code_lines(nb) -> list[tuple[int, str]]:
         if cell.cell_type == "code" and not hidden:
             out += [(i, line) for line in cell.source.splitlines() if len(line) > CODE_BOX]
     return out
+
+
+class _Boxes(HTMLParser):
+    """The text of every ``pre`` inside a ``div.cell_input`` or ``div.cell_output`` of a page."""
+
+    def __init__(self):
+        super().__init__()
+        self.divs, self.kind, self.text, self.blocks = [], None, [], []
+
+    def handle_starttag(self, tag, attrs):
+        if tag == "div":
+            classes = (dict(attrs).get("class") or "").split()
+            self.divs.append(next((c for c in ("cell_input", "cell_output") if c in classes), None))
+        elif tag == "pre":
+            self.kind, self.text = next((k for k in reversed(self.divs) if k), None), []
+
+    def handle_endtag(self, tag):
+        if tag == "div" and self.divs:
+            self.divs.pop()
+        elif tag == "pre" and self.kind:
+            self.blocks.append((self.kind, "".join(self.text)))
+            self.kind = None
+
+    def handle_data(self, data):
+        if self.kind:
+            self.text.append(data)
+
+
+def _boxed_lines(page: str) -> list[tuple[str, str]]:
+    """``(cell_input | cell_output, line)`` of every line a code cell's or an output's box shows."""
+    parser = _Boxes()
+    parser.feed(page)
+    return [(kind, line) for kind, text in parser.blocks for line in text.splitlines()]
+
+
+def test_the_box_scan_reads_code_and_output_boxes_only():
+    page = ('<div class="cell docutils container"><div class="cell_input docutils container">'
+            '<div class="highlight"><pre><span></span><span class="n">x</span> = 1\ny = &quot;a&quot;</pre></div>'
+            '</div><div class="cell_output docutils container"><div class="output stream">'
+            '<div class="highlight"><pre><span></span>printed line</pre></div></div></div></div>'
+            '<div class="highlight"><pre>a markdown code block</pre></div>')
+    assert _boxed_lines(page) == [("cell_input", "x = 1"), ("cell_input", 'y = "a"'),
+                                  ("cell_output", "printed line")]
+
+
+@pytest.mark.slow
+def test_no_line_of_a_code_cell_or_an_output_is_wider_than_its_box(quick_book):
+    wide = [f"{page.stem} {kind}: {len(line)} characters: {line[:60]}"
+            for page in sorted((quick_book / "notebooks").glob("*.html"))
+            for kind, line in _boxed_lines(page.read_text(encoding="utf-8")) if len(line) > CODE_BOX]
+    assert not wide, wide
 
 
 def test_the_code_line_scan_finds_shown_lines_only():
