@@ -95,9 +95,14 @@ def experiment_cmd(args) -> int:
              "minimum ventilation pressure (kPa) over the trials that held",
              f"{'mass (g)':>9} {'optimal':>8} {'sd':>6} {'random':>8} {'sd':>6} {'held opt':>9} {'held rnd':>9}"]
     for r in out["rows"]:
-        lines.append(f"{r['mass_g']:9.4g} {_fmt(r['optimal_mean_kpa'])} {_fmt(r['optimal_sd_kpa'], '6.2f', '-')} "
-                     f"{_fmt(r['random_mean_kpa'])} {_fmt(r['random_sd_kpa'], '6.2f', '-')} "
-                     f"{r['held_fraction_optimal']:9.2f} {r['held_fraction_random']:9.2f}")
+        none = {p: "not held" if r[f"held_fraction_{p}"] is not None else "-" for p in ("optimal", "random")}
+        lines.append(f"{r['mass_g']:9.4g} {_fmt(r['optimal_mean_kpa'], missing=none['optimal'])} "
+                     f"{_fmt(r['optimal_sd_kpa'], '6.2f', '-')} "
+                     f"{_fmt(r['random_mean_kpa'], missing=none['random'])} {_fmt(r['random_sd_kpa'], '6.2f', '-')} "
+                     f"{_fmt(r['held_fraction_optimal'], '9.2f', '-')} {_fmt(r['held_fraction_random'], '9.2f', '-')}")
+    if out["solver_failures"]:
+        lines.append(f"{out['solver_failures']} trial mass(es) had no answer from the cone program after its retries: "
+                     "counted apart, neither held nor not held, in no mean ('-': none decided)")
     red = out["mean_reduction_pct"]
     lines.append("mean reduction at the optimal position: " + (f"{red:.2f} % (simulated; the paper measured 13.05 %)"
                                                               if red is not None else "none (no mass held at both)"))

@@ -104,11 +104,17 @@ def test_mu_is_bounded_to_the_one_range_and_the_value_used_is_reported(capsys):
     assert min(trial["mu"]) == 0.001  # floored at mu_min (the bottom of the range), as the JSON says
 
 
-def test_a_solver_failure_in_the_holding_problem_exits_1_never_not_held(capsys, monkeypatch):
+def test_a_solver_failure_in_the_holding_problem_is_counted_apart_never_as_not_held(capsys, monkeypatch):
     monkeypatch.setattr(conic, "solve_socp", lambda Geq, *a, **k: ("MaxIterations", np.zeros(Geq.shape[1] + 1)))
     code, out, err = run(capsys, "experiment", "--masses-g", "100", "--trials", "1", "--seed", "1", "--workers", "0")
-    assert code == 1 and out == ""
-    assert err.strip().splitlines()[-1] == "softgrasp: error: Clarabel (second-order cone program) failed: MaxIterations"
+    assert code == 0, err
+    assert "2 trial mass(es) had no answer from the cone program" in out and "not held" not in out.split("\n")[2]
+    code, out, err = run(capsys, "experiment", "--masses-g", "100", "--trials", "1", "--seed", "1", "--workers", "0",
+                         "--json")
+    doc = json.loads(out)
+    assert doc["solver_failures"] == 2 and doc["mean_reduction_pct"] is None
+    row = doc["rows"][0]
+    assert row["held_fraction_optimal"] is None and row["held_fraction_random"] is None  # none decided, none "not held"
 
 
 def _no_trials(*args, **kwargs):
