@@ -46,7 +46,7 @@ class GraspView:
         if self.figure is None or radius != self._radius:
             self.figure = Figure(figsize=(6, 6))  # not pyplot's: no global state, closed with the view
             self.ax = self.figure.add_subplot(projection="3d")
-            draw.sphere_3d(self.ax, radius, FACETS)
+            draw.sphere_3d(radius, self.ax, FACETS)
             self._radius, self.drawn = radius, []
         return self.ax
 
@@ -69,7 +69,7 @@ class GraspView:
         ax = self._axes(float(radius))
         for artist in self.drawn:
             artist.remove()
-        self.drawn = draw.contacts_3d(ax, outcome.alpha, outcome.beta, radius)
+        self.drawn = draw.contacts_3d(outcome.alpha, outcome.beta, radius, ax)
         ax.set_title(f"eta = {outcome.eta:.3g} m$^3$")
         buf = io.BytesIO()
         self.figure.savefig(buf, format="png", dpi=self.dpi)

@@ -89,27 +89,27 @@ def grasp_3d(alpha, beta, radius, ax=None, label=None, color="C3", fingers=True)
         Refused angles or radius.
     """
     ax = axes(ax, (6, 6), projection="3d")
-    sphere_3d(ax, radius)
-    contacts_3d(ax, alpha, beta, radius, label, color, fingers)
+    sphere_3d(radius, ax)
+    contacts_3d(alpha, beta, radius, ax, label, color, fingers)
     return ax
 
 
-def sphere_3d(ax, radius, facets=24):
+def sphere_3d(radius, ax=None, facets=24):
     """The sphere (``facets`` bands pole to pole, twice as many round), its equator and the axes' limits.
 
     Parameters
     ----------
-    ax : mpl_toolkits.mplot3d.Axes3D
-        A 3-D axes.
     radius : float
         Sphere radius (m).
+    ax : mpl_toolkits.mplot3d.Axes3D, optional
+        A 3-D axes (``None``: a new one).
     facets : int
         Bands from pole to pole (>= 4; fewer draw faster).
 
     Returns
     -------
     list
-        The artists drawn.
+        The artists drawn (on ``ax``, or on the new axes: ``artists[0].axes``).
 
     Raises
     ------
@@ -117,6 +117,7 @@ def sphere_3d(ax, radius, facets=24):
         Refused radius.
     """
     A = validate.check("radius", radius, scalar=True)
+    ax = axes(ax, (6, 6), projection="3d")
     u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 2 * facets), np.linspace(0, np.pi, facets))
     out = [ax.plot_surface(A * np.cos(u) * np.sin(v), A * np.sin(u) * np.sin(v), A * np.cos(v),
                            color="0.85", alpha=0.35, linewidth=0)]
@@ -129,17 +130,17 @@ def sphere_3d(ax, radius, facets=24):
     return out
 
 
-def contacts_3d(ax, alpha, beta, radius, label=None, color="C3", fingers=True):
+def contacts_3d(alpha, beta, radius, ax=None, label=None, color="C3", fingers=True):
     """The contacts, their inward normals and (``fingers``) the fingers on a sphere of ``radius`` (m).
 
     Parameters
     ----------
-    ax : mpl_toolkits.mplot3d.Axes3D
-        A 3-D axes.
     alpha, beta : array_like
         Contact angles of Eq. (16) (rad), shape ``(n,)``.
     radius : float
         Sphere radius (m).
+    ax : mpl_toolkits.mplot3d.Axes3D, optional
+        A 3-D axes (``None``: a new one).
     label : str, optional
         The contacts' legend entry.
     color : str
@@ -158,6 +159,7 @@ def contacts_3d(ax, alpha, beta, radius, label=None, color="C3", fingers=True):
         Refused angles or radius.
     """
     A = validate.check("radius", radius, scalar=True)
+    ax = axes(ax, (6, 6), projection="3d")
     p = matrix.contact_points(alpha, beta, A)
     out = [ax.scatter(*p.T, color=color, s=40, depthshade=False, label=label)]
     nrm = matrix.contact_frames(alpha, beta)[..., 2]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 import re
 import subprocess
 import sys
@@ -235,9 +236,15 @@ CODE_SHARE_PENDING: set = set()
 """Chapters still being thinned below :data:`CODE_SHARE_MAX` (empty is the goal)."""
 
 
+LINE = 80
+"""The width lines are counted in: the book's code box (every shown code line fits it, tests/book/test_book.py)."""
+
+
 def code_share(text: str) -> tuple[int, int]:
-    """``(code, other)``: non-blank lines inside ```` ```{code-cell} ```` blocks (their option and metadata
-    lines included, the fences themselves not) and non-blank lines outside them (front matter included)."""
+    """``(code, other)`` in lines of :data:`LINE` characters: non-blank lines inside ```` ```{code-cell} ````
+    blocks (their option and metadata lines included, the fences themselves not) and non-blank lines outside
+    them (front matter included), a line of ``n`` characters counting ``ceil(n / LINE)``. Prose is wrapped at
+    100 columns in the sources and code at 80, so counting raw lines would weigh the two differently."""
     code = other = 0
     inside = False
     for line in text.splitlines():
@@ -247,13 +254,15 @@ def code_share(text: str) -> tuple[int, int]:
         elif inside and s == "```":
             inside = False
         elif s:
-            code, other = (code + 1, other) if inside else (code, other + 1)
+            n = max(1, math.ceil(len(line.rstrip()) / LINE))
+            code, other = (code + n, other) if inside else (code, other + n)
     return code, other
 
 
 def test_code_share_counts_the_cells_lines_against_the_rest():
     text = "# title\n\nprose\n\n```{code-cell}\n:tags: [parameters]\n\nx = 1\n```\n\n```python\nnot a cell\n```\n"
     assert code_share(text) == (2, 5)  # the tag and x = 1; title, prose and the plain code block
+    assert code_share("p" * 100 + "\n```{code-cell}\nx = 1\n```\n") == (1, 2)  # a 100-character line is two
 
 
 def test_every_chapter_is_mostly_prose():
