@@ -248,11 +248,9 @@ def study(samples: int, seed: int, trials: int, masses=MASSES, pool=None, progre
 
     def compute():
         t0 = time.perf_counter()
-        Y = sobol.evaluate(reduction_rows, sobol.sample(FACTORS, samples, seed), pool, (masses, trials, seed),
-                           block=8, progress=progress)
-        out = sobol.summarise(FACTORS, samples, seed, Y[:, :len(OUTPUTS)], OUTPUTS)
-        return out | {"seconds": time.perf_counter() - t0, "trials": trials, "masses_kg": list(masses),
-                      "solver_failures": int(Y[:, len(OUTPUTS)].sum())}
+        out = sobol.study(reduction_rows, FACTORS, samples, seed, pool, (masses, trials, seed), OUTPUTS,
+                          block=8, progress=progress, counts=("solver_failures",))
+        return out | {"seconds": time.perf_counter() - t0, "trials": trials, "masses_kg": list(masses)}
 
     folder = paper.generated_dir() if cache_dir == "generated" else cache_dir
     out, hit = store.cached(folder, "sobol-rig", cache_inputs(samples, seed, trials, masses), compute, use_cache)

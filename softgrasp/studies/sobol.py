@@ -228,17 +228,18 @@ def indices(factors, y, seed: int, resamples: int = 1000, conf: float = 0.95) ->
 
 
 def study(fn, factors, n: int, seed: int, pool=None, args=(), outputs=("y",), block: int = 16,
-          progress: bool = False, resamples: int = 1000) -> dict:
+          progress: bool = False, resamples: int = 1000, counts=()) -> dict:
     """Sample, evaluate and analyse: the whole study for a model with one column per name of ``outputs``.
 
     Returns ``{"indices": {output: {name: {...}}}, "n_samples": n, "n_evaluations": N (D + 2),
     "ranges": {name: Factor.shown()}, "factors": [asdict(f)], "outputs": {output: {"mean", "sd"}}}``,
-    and ``"y"``: the model's values (one list per output).
+    and ``"y"``: the model's values (one list per output); and per name of ``counts`` the total of
+    that column over the design (a count the model reports beside its outputs, not analysed).
 
     Parameters
     ----------
     fn : callable
-        The model, ``fn(rows, *args) -> (len(rows), len(outputs))`` (see :func:`evaluate`).
+        The model, ``fn(rows, *args) -> (len(rows), len(outputs) + len(counts))`` (see :func:`evaluate`).
     factors : iterable of Factor
         The inputs.
     n, seed : int
@@ -249,6 +250,8 @@ def study(fn, factors, n: int, seed: int, pool=None, args=(), outputs=("y",), bl
         A name for each column of the model's result.
     resamples : int
         Bootstrap resamples (>= 10).
+    counts : sequence of str
+        A name for each column after the outputs' that is a count, summed over the design.
 
     Returns
     -------
@@ -257,15 +260,17 @@ def study(fn, factors, n: int, seed: int, pool=None, args=(), outputs=("y",), bl
     Raises
     ------
     ValueError
-        If ``outputs`` does not name every column, or an input is out of range (see :func:`indices`).
+        If ``outputs`` and ``counts`` do not name every column, or an input is out of range (see :func:`indices`).
     """
     factors = list(factors)
     X = sample(factors, n, seed)
     Y = evaluate(fn, X, pool, args, block, progress)
-    if Y.shape[1] != len(outputs):
-        raise ValueError(f"outputs must name every column of the model's result, got {len(outputs)} names "
+    k = len(outputs)
+    if Y.shape[1] != k + len(counts):
+        raise ValueError(f"outputs must name every column of the model's result, got {k + len(counts)} names "
                          f"for {Y.shape[1]} columns")
-    return summarise(factors, n, seed, Y, outputs, resamples)
+    return summarise(factors, n, seed, Y[:, :k], outputs, resamples) | {
+        c: int(Y[:, k + i].sum()) for i, c in enumerate(counts)}
 
 
 def summarise(factors, n: int, seed: int, Y, outputs=("y",), resamples: int = 1000) -> dict:

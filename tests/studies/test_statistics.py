@@ -103,6 +103,21 @@ def test_sobol_is_reproducible_and_the_design_independent_of_the_pool():
     assert a["indices"] == b["indices"]
 
 
+def _ishigami_and_a_count(rows):
+    """Ishigami's function and, beside it, a count column (1 where x1 > 0)."""
+    return np.column_stack([sobol.ishigami(rows), np.asarray(rows)[:, 0] > 0])
+
+
+def test_a_count_column_is_summed_not_analysed_and_the_indices_stay_the_same():
+    plain = sobol.study(sobol.ishigami, sobol.ISHIGAMI, 64, seed=4, block=64)
+    both = sobol.study(_ishigami_and_a_count, sobol.ISHIGAMI, 64, seed=4, block=64, counts=("positive_x1",))
+    X = sobol.sample(sobol.ISHIGAMI, 64, 4)
+    assert both["indices"] == plain["indices"] and both["y"] == plain["y"]
+    assert both["positive_x1"] == int(np.sum(X[:, 0] > 0))
+    with pytest.raises(ValueError, match="outputs must name every column"):
+        sobol.study(_ishigami_and_a_count, sobol.ISHIGAMI, 8, seed=4)  # the count column not named
+
+
 def test_sobol_refuses_bad_sizes_and_missing_values():
     with pytest.raises(ValueError, match="samples must be a power of two"):
         sobol.sample(sobol.ISHIGAMI, 100, 0)
