@@ -16,6 +16,7 @@ import numpy as np
 from softgrasp import validate
 from softgrasp.fem import mesh as fmesh
 from softgrasp.fem import solver
+from softgrasp.fem.fits import SIDE_WALL_STIFFNESS
 from softgrasp.fem.model import BULK_RATIO, GRASP_LOADS
 from softgrasp.finger.geometry import CHANNELS, FingerGeometry
 from softgrasp.finger.presets import as_material, preset
@@ -48,7 +49,9 @@ class Case:
 
     ``section``: one of :data:`SECTIONS`; ``units``: chamber units (None: all);
     ``side_wall``: the side walls' thickness (m; None: the geometry's
-    ``wall_thickness``; 0 gives the plane-strain section).
+    ``wall_thickness``; 0 gives the plane-strain section); ``side_wall_stiffness``: the
+    factor on the smeared side walls' stiffness (None: :data:`softgrasp.fem.fits.SIDE_WALL_STIFFNESS`, fitted to the
+    3D finger; the pressure still acts on the cavity's true width).
     """
 
     channel: str = "step"
@@ -68,6 +71,7 @@ class Case:
     section: str = "side-walls"
     units: int | None = None
     side_wall: float | None = None
+    side_wall_stiffness: float | None = None
 
     def __post_init__(self):
         validate.choice("channel", self.channel, CHANNELS)
@@ -90,6 +94,10 @@ class Case:
         if self.side_wall is not None:
             t = float(validate.in_range("side_wall", self.side_wall, 0.0, 0.5 * full.width * (1 - 1e-9), "m"))
             object.__setattr__(self, "side_wall", t)
+        k = SIDE_WALL_STIFFNESS if self.side_wall_stiffness is None else self.side_wall_stiffness
+        k = float(validate.in_range("side_wall_stiffness", k, 0.0, 1.0))
+        # resolved where it acts (the side-walls section), so the other sections' keys do not hold it
+        object.__setattr__(self, "side_wall_stiffness", k if self.section == "side-walls" else None)
 
     def finger_geometry(self):
         g = FingerGeometry(channel=self.channel, **dict(self.geometry))
@@ -100,6 +108,11 @@ class Case:
         if self.section == "plane-strain":
             return 0.0
         return self.finger_geometry().wall_thickness if self.side_wall is None else self.side_wall
+
+    def side_wall_ratio(self) -> float:
+        """The smeared side walls' share of the width in the section's energy: stiffness factor x ``2 t / w``."""
+        t = self.side_wall_thickness()
+        return self.side_wall_stiffness * 2 * t / self.finger_geometry().width if t > 0 else 0.0
 
     def settings(self) -> solver.NewtonSettings:
         return solver.QUICK if self.quick else solver.NewtonSettings()

@@ -13,7 +13,8 @@ width of the finger (forces in N/m).
 The *side-walls section* adds, over each cavity's footprint, the chambers' two
 side walls (thickness ``t`` each, of the finger's width ``w``) as incompressible
 plane-stress sheets (:func:`softgrasp.fem.kernels.yeoh_plane_stress`) whose energy
-counts ``side_wall_ratio = 2 t / w`` of the width, and loads the chamber walls
+counts ``side_wall_ratio = kappa 2 t / w`` of the width (``kappa`` the side walls' effective
+stiffness, fitted to the 3D finger: :data:`softgrasp.fem.fits.SIDE_WALL_STIFFNESS`), and loads the chamber walls
 with ``pressure_scale = (w - 2 t) / w`` of the pressure (the cavity's true width);
 the derivation is in the methods page. With ``side_wall_ratio = 0`` and
 ``pressure_scale = 1`` (no side-wall elements) it is the plane-strain section.
@@ -103,7 +104,7 @@ class SectionModel(SectionAssembly, SectionState):
     (times ``pressure_scale``); ``load_facets``: facets of the grasp load.
     ``silicone_material``: a :class:`softgrasp.finger.yeoh.Yeoh` (its ``bulk_modulus`` if set,
     else ``bulk_ratio * mu``), also the side walls'; ``bottom_material``: a
-    :class:`softgrasp.finger.material.LinearElastic`; ``side_wall_ratio``: ``2 t / w``.
+    :class:`softgrasp.finger.material.LinearElastic`; ``side_wall_ratio``: ``kappa 2 t / w``.
     ``mullins``: a :class:`softgrasp.finger.mullins.OgdenRoxburgh` with ``W_max`` (J/m^3, per
     quadrature point: an array for the silicone, or ``(silicone, side walls)``).
     ``contact``: ``None``, or ``(facets, penalty, depth, report)`` for

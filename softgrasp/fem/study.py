@@ -108,7 +108,7 @@ def _build(case: Case, fm, mullins=None, W_max=None, contact: bool = True):
                          fm.grasp_facets if case.grasp_force > 0 and case.grasp_load != "sphere" else (),
                          case.material, "table1-bottom",
                          case.bulk_ratio, mullins, W_max, grasp_load=case.grasp_load, side_walls=fm.side_walls,
-                         side_wall_ratio=2 * t / g.width, pressure_scale=(g.width - 2 * t) / g.width,
+                         side_wall_ratio=case.side_wall_ratio(), pressure_scale=(g.width - 2 * t) / g.width,
                          contact=(fm.outer_facets, CONTACT_PENALTY, CONTACT_DEPTH, CONTACT_REPORT) if contact else None,
                          rigid=(SPHERE_RADIUS, CONTACT_PENALTY) if contact and case.grasp_load == "sphere" else None)
     fixed = model.basis().get_dofs(facets=fm.base_facets).all()
@@ -224,7 +224,9 @@ def _path(case, fm, model, fixed, pressures, progress):
 
 def _row(case, fm, model, x, bend, chord, its, phi):
     st = model.stresses(x)
-    parts = {"silicone": fm.silicone, "side": fm.side_walls}
+    # the full-width body only: the smeared side walls carry a fitted share of their stiffness
+    # (softgrasp.studies.side_wall_fit), so their strain is not a wall's strain
+    parts = {"silicone": fm.silicone}
     sm = outputs.stress_measures(st, fm.mesh, parts, phi)
     chk = outputs.check_state(model, x, CONTACT_TOL)
     U = model.displacement(x)

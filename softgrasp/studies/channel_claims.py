@@ -20,7 +20,8 @@ from __future__ import annotations
 from softgrasp import verdict
 
 GEOMETRY = ("softgrasp's default finger (the paper gives no dimensions: 100 mm long, ten 9 mm units, "
-            "12 mm chambers, one outer contour for the three channels) in the side-walls section")
+            "12 mm chambers, one outer contour for the three channels) in the side-walls section, whose side walls' "
+            "stiffness is fitted to the 3D finger of one unit at 5-25 kPa and extrapolated above")
 """The assumption under which the channel rankings hold."""
 
 

@@ -21,7 +21,7 @@ from softgrasp.fem.case import Case
 from softgrasp.finger.geometry import SIZED
 from softgrasp.studies import channel_claims as claims
 from softgrasp.studies import channels
-from softgrasp.studies import solid_check
+from softgrasp.studies import side_wall_fit, solid_check
 from softgrasp.studies.report import wrap
 
 TABLE2_ALPHA = math.radians(91.65)
@@ -105,6 +105,7 @@ def digest(runs: dict, quick: bool) -> dict:
     d["open"] = _open_channel(runs["open"], quick)
     d["check"] = channels.check_rows(runs["check_3d_2d"])
     d["solid"] = solid_check.solid_table()  # the 3D finger against both sections, from cached runs only
+    d["fit"] = side_wall_fit.side_wall_fit()  # the side walls' stiffness, fitted on the 1-unit solid finger
     d["torsion"] = solid_check.torsion_cost()
     d["calibration"] = _calibration(d["sw"]["step"]["rows"])
     d["blocked"] = _blocked(runs["blocked"][0])
@@ -199,8 +200,9 @@ def saved(runs: dict, d: dict) -> dict:
         grasp_distributed_reached_n=d["grasp"]["distributed_reached_n"],
         mullins=d["mullins"], convergence=d["convergence"], convergence_change=d["convergence_change"],
         locking=d["locking"], open_channel=d["open"], check_3d_2d=d["check"], calibration=d["calibration"],
-        solid_check={k: d["solid"][k] for k in ("rows", "largest", "largest_plane_strain", "agreement", "agrees",
-                                                "missing", "sentence")},
+        solid_check={k: d["solid"][k] for k in ("rows", "largest", "largest_unfitted", "largest_plane_strain",
+                                                "agreement", "agrees", "missing", "sentence")},
+        side_wall_fit={k: d["fit"].get(k) for k in ("units", "stiffness", "rows", "largest", "sentence")},
         torsion=d["torsion"],
         blocked=d["blocked"], capacity=d["capacity"],
         limits_kpa={c: _kpa(r["limit_pa"]) for c, r in d["sw"].items()},

@@ -44,9 +44,9 @@ TORSION_PRESSURES = (45e3, 65e3)
 TORSION_BUDGET_S = 2 * 3600.0
 """The wall time (s) on 2 cores within which the full 3D ramp finger would be run once."""
 
-SIDE_WALL_SCAN = (0.1e-3, 0.3e-3, 0.75e-3)
-"""Side-wall thicknesses (m) of the side-walls section's diagnostic scan against the 3D finger (the geometry's
-walls are 1.5 mm): which smeared side wall would bend like the solid one (a fit, not a derivation)."""
+FIT_UNITS = 1
+"""Chamber units of the finger the side walls' stiffness is fitted on (:mod:`softgrasp.studies.side_wall_fit`);
+the check's other units validate it."""
 
 TABLE_SECTIONS = ("3d", "side-walls", "plane-strain")
 """The sections of the 3D check's table, in the table's order."""
@@ -119,8 +119,9 @@ def solid_table(cache_dir=solid_cache.GENERATED, cases=None) -> dict:
         sections ``difference`` and ``difference_chord``, relative to the 3D finger), at every
         pressure the 3D finger and both sections reached; ``largest``: the side-walls section's
         largest relative difference of the bending angle (``units``, ``pressure_kpa``,
-        ``difference``, ``difference_chord``; None without rows); ``largest_plane_strain``
-        the same for plane strain; ``agreement`` (:data:`AGREEMENT`); ``agrees`` (bool, None
+        ``difference``, ``difference_chord``; None without rows); ``largest_unfitted``: the same over
+        the units the side walls' stiffness was not fitted on (:data:`FIT_UNITS`);
+        ``largest_plane_strain`` the same for plane strain; ``agreement`` (:data:`AGREEMENT`); ``agrees`` (bool, None
         without rows); ``missing``: the runs with no verified record (``"3d, 2 units"``...);
         ``sentence``: the result in words.
     """
@@ -150,10 +151,12 @@ def solid_table(cache_dir=solid_cache.GENERATED, cases=None) -> dict:
                     row["difference_stress"] = _relative(r["stress_mpa"], ref["stress_mpa"])
                 rows.append(row)
     largest = _largest(rows, "side-walls")
+    unfitted = _largest([r for r in rows if r["units"] != FIT_UNITS], "side-walls")
     plane = _largest(rows, "plane-strain")
     agrees = None if largest is None else bool(abs(largest["difference"]) <= AGREEMENT)
-    return {"rows": rows, "largest": largest, "largest_plane_strain": plane, "agreement": AGREEMENT,
-            "agrees": agrees, "missing": missing, "sentence": _sentence(rows, largest, plane, agrees, missing)}
+    return {"rows": rows, "largest": largest, "largest_unfitted": unfitted, "largest_plane_strain": plane,
+            "agreement": AGREEMENT, "agrees": agrees, "missing": missing,
+            "sentence": _sentence(rows, largest, unfitted, plane, agrees, missing)}
 
 
 def _largest(rows, section):
@@ -168,7 +171,7 @@ def _units(n: int) -> str:
     return f"{n} unit{'s' if n > 1 else ''}"
 
 
-def _sentence(rows, largest, plane, agrees, missing) -> str:
+def _sentence(rows, largest, unfitted, plane, agrees, missing) -> str:
     gap = f" No verified cached run for: {'; '.join(missing)}." if missing else ""
     if largest is None:
         return "The 3D check has no pressure that the 3D finger and both sections reached." + gap
@@ -182,63 +185,11 @@ def _sentence(rows, largest, plane, agrees, missing) -> str:
             f"{'stiffer' if largest['difference'] < 0 else 'softer'}; the chord angle there by "
             f"{100 * abs(largest['difference_chord']):.0f} %), {verdict} the {100 * AGREEMENT:.0f} % fixed in "
             f"advance; plane strain by up to {100 * abs(plane['difference']):.0f} % ({_units(plane['units'])}, "
-            f"{plane['pressure_kpa']:g} kPa)." + gap)
-
-
-def side_wall_cases(units: int = 1, thicknesses=SIDE_WALL_SCAN) -> list[Case]:
-    """The side-walls section of ``units`` units at :data:`CHECK_PRESSURES` with each side-wall thickness.
-
-    Parameters
-    ----------
-    units : int
-    thicknesses : iterable of float
-        Side-wall thicknesses (m).
-    """
-    return [Case(pressures=CHECK_PRESSURES, units=units, section="side-walls", side_wall=float(t)) for t in thicknesses]
-
-
-def side_wall_scan(units: int = 1, thicknesses=SIDE_WALL_SCAN, cache_dir=solid_cache.GENERATED,
-                   mesh_size: float = CHECK_MESH) -> dict:
-    """The side-walls section with thinner smeared side walls against the 3D finger of ``units`` units (cache only).
-
-    A diagnostic, not a calibration: it says how thin the smeared side walls would have to be
-    for the 2D section to bend like the solid finger; the section keeps the geometry's walls.
-
-    Parameters
-    ----------
-    units : int
-    thicknesses : iterable of float
-        Side-wall thicknesses (m).
-    cache_dir : str or pathlib.Path
-    mesh_size : float
-        The 3D run's element edge (m).
-
-    Returns
-    -------
-    dict
-        ``rows`` (``side_wall_mm``, ``pressure_kpa``, ``bending_angle_deg``, ``solid_deg``, ``difference``),
-        ``largest`` (per thickness, mm: the largest relative difference over the pressures), ``missing``.
-    """
-    solid = solid_cache.load(solid_cases((units,), mesh_size=mesh_size)[0], cache_dir, fields=False)
-    rows, largest, missing = [], {}, []
-    if solid is None:
-        missing.append(f"3d, {_units(units)}")
-    ref = {} if solid is None else {r["pressure_kpa"]: r for r in solid["rows"] if r["reached"]}
-    for c in side_wall_cases(units, thicknesses):
-        res = sweep.load(c, cache_dir)
-        if res is None:
-            missing.append(f"side-walls {c.side_wall * 1e3:g} mm, {_units(units)}")
-            continue
-        for r in res["rows"]:
-            if r["reached"] and r["pressure_kpa"] in ref:
-                d = _relative(r["bending_angle_deg"], ref[r["pressure_kpa"]]["bending_angle_deg"])
-                rows.append({"side_wall_mm": c.side_wall * 1e3, "pressure_kpa": r["pressure_kpa"],
-                             "bending_angle_deg": r["bending_angle_deg"],
-                             "solid_deg": ref[r["pressure_kpa"]]["bending_angle_deg"], "difference": d})
-    for r in rows:
-        if abs(r["difference"]) >= abs(largest.get(r["side_wall_mm"], 0.0)):
-            largest[r["side_wall_mm"]] = r["difference"]
-    return {"rows": rows, "largest": largest, "missing": missing}
+            f"{plane['pressure_kpa']:g} kPa). The side walls' stiffness is fitted on the {FIT_UNITS}-unit "
+            f"finger" + ("" if unfitted is None else
+                          f"; on the others, which it was not fitted on, the section is within "
+                          f"{100 * abs(unfitted['difference']):.0f} % ({_units(unfitted['units'])}, "
+                          f"{unfitted['pressure_kpa']:g} kPa)") + "." + gap)
 
 
 def run_check(cache_dir=solid_cache.GENERATED, cases=None, progress: bool = True, threads: int | None = None) -> list:
@@ -261,8 +212,7 @@ def run_check(cache_dir=solid_cache.GENERATED, cases=None, progress: bool = True
     """
     cases = solid_cases() if cases is None else list(cases)
     out = [solid_cache.run_cached(c, cache_dir, progress=progress, threads=threads) for c in cases]
-    scan = side_wall_cases() + [c for n in CHECK_UNITS[1:] for c in side_wall_cases(n, SIDE_WALL_SCAN[:1])]
-    sweep.sweep(study_cases(False)["check_3d_2d"] + scan, cache_dir=cache_dir, progress=progress)
+    sweep.sweep(study_cases(False)["check_3d_2d"], cache_dir=cache_dir, progress=progress)
     return out
 
 
@@ -388,5 +338,5 @@ def torsion_cost(cache_dir=solid_cache.GENERATED, cases=None) -> dict:
     return rec
 
 
-__all__ = ["CHECK_MESH", "FINER_MESH", "AGREEMENT", "TORSION_PRESSURES", "TORSION_BUDGET_S", "SIDE_WALL_SCAN", "TABLE_SECTIONS",
-           "solid_cases", "mesh_sensitivity", "solid_table", "side_wall_cases", "side_wall_scan", "run_check", "torsion_inputs", "measure_torsion_cost", "torsion_cost"]
+__all__ = ["CHECK_MESH", "FINER_MESH", "AGREEMENT", "TORSION_PRESSURES", "TORSION_BUDGET_S", "FIT_UNITS", "TABLE_SECTIONS",
+           "solid_cases", "mesh_sensitivity", "solid_table", "run_check", "torsion_inputs", "measure_torsion_cost", "torsion_cost"]

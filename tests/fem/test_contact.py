@@ -7,7 +7,7 @@ import pytest
 import skfem
 import triangle
 
-from softgrasp.fem import outputs, solver
+from softgrasp.fem import fits, outputs, solver
 from softgrasp.fem.contact import gap_terms
 from softgrasp.fem.model import SectionModel
 from softgrasp.fem.case import CONTACT_DEPTH, CONTACT_PENALTY, CONTACT_REPORT, CONTACT_TOL, Case
@@ -86,13 +86,25 @@ def test_zero_side_wall_thickness_is_the_plane_strain_section_and_thin_ones_appr
     strain = run(Case(units=2, section="plane-strain", pressures=P, quick=True), keep_fields=False)["rows"]
     zero = run(Case(units=2, side_wall=0.0, pressures=P, quick=True), keep_fields=False)["rows"]
     thin = run(Case(units=2, side_wall=1e-9, pressures=P, quick=True), keep_fields=False)["rows"]
-    walls = run(Case(units=2, pressures=P, quick=True), keep_fields=False)["rows"]
-    for s, z, w in zip(strain, zero, walls):
+    walls = run(Case(units=2, pressures=P, quick=True), keep_fields=False)["rows"]  # the fitted stiffness
+    full = run(Case(units=2, pressures=P, quick=True, side_wall_stiffness=1.0), keep_fields=False)["rows"]
+    for s, z, w, f in zip(strain, zero, walls, full):
         assert z["bending_angle_deg"] == pytest.approx(s["bending_angle_deg"], rel=1e-12)
         assert z["stress_mpa"] == pytest.approx(s["stress_mpa"], rel=1e-12)
-        assert w["bending_angle_deg"] < 0.5 * s["bending_angle_deg"]  # the side walls stiffen the section
+        # the side walls stiffen the section, the more the stiffer they are
+        assert f["bending_angle_deg"] < 0.5 * w["bending_angle_deg"] and w["bending_angle_deg"] < s["bending_angle_deg"]
     # continuous in the thickness: side walls of 1 nm (the side-wall elements present) change the bend by ~1e-5
     assert thin[0]["bending_angle_deg"] == pytest.approx(strain[0]["bending_angle_deg"], rel=1e-4)
+
+
+def test_the_side_walls_stiffness_is_checked_and_resolved_only_where_it_acts():
+    assert Case().side_wall_stiffness == fits.SIDE_WALL_STIFFNESS
+    assert Case(section="plane-strain").side_wall_stiffness is None
+    assert Case(side_wall_stiffness=0.5).side_wall_ratio() == pytest.approx(0.5 * 2 * 1.5e-3 / 20e-3)
+    assert Case(side_wall=0.0).side_wall_ratio() == 0.0
+    for bad in (-0.1, 1.5, float("nan")):
+        with pytest.raises(ValueError, match="side_wall_stiffness"):
+            Case(side_wall_stiffness=bad)
 
 
 @pytest.mark.parametrize("turn_deg", [30.0, 200.0, 350.0])  # past a full turn the chord points back

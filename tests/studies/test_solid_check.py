@@ -80,15 +80,15 @@ def test_the_torsion_cost_is_measured_from_the_timed_runs_and_read_back(records)
     assert back["units"] == 10 and back["pressures_kpa"] == [45.0, 65.0]
 
 
-def test_the_side_wall_scan_reads_the_thinner_side_walls_against_the_solid(records):
-    folder, cases = records
-    scan = solid_check.side_wall_scan(1, (0.1e-3, 0.3e-3), folder)
-    assert scan["rows"] == [] and scan["missing"] == ["side-walls 0.1 mm, 1 unit", "side-walls 0.3 mm, 1 unit"]
-    for c, f in zip(solid_check.side_wall_cases(1, (0.1e-3, 0.3e-3)), (1.1, 0.5)):
-        sweep.save(c, _section_result(c, f * 10.0 * np.arange(1, 6)), folder)
-    scan = solid_check.side_wall_scan(1, (0.1e-3, 0.3e-3), folder)
-    assert scan["missing"] == [] and len(scan["rows"]) == 10
-    assert scan["largest"][0.1] == pytest.approx(0.1) and scan["largest"][0.3] == pytest.approx(-0.5)
+def test_the_side_walls_section_bends_like_the_cached_3d_finger_within_the_agreement():
+    """The committed 3D check: the fitted section against the solid on 1-3 units, the unfitted units included."""
+    out = solid_check.solid_table()
+    assert out["missing"] == [] and {r["units"] for r in out["rows"]} == {1, 2, 3}
+    assert out["agrees"] is True and abs(out["largest"]["difference"]) <= solid_check.AGREEMENT
+    assert out["largest_unfitted"]["units"] != solid_check.FIT_UNITS
+    assert abs(out["largest_unfitted"]["difference"]) <= solid_check.AGREEMENT
+    # the soft bound stays the soft bound: plane strain bends further than the solid at every row
+    assert all(r["difference"] > 0 for r in out["rows"] if r["section"] == "plane-strain")
 
 
 def test_the_mesh_sensitivity_compares_the_check_mesh_with_the_finer_one(records):
