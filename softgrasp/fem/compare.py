@@ -29,10 +29,11 @@ from scipy import optimize
 from softgrasp import paper, validate
 from softgrasp.finger.model import finger_model
 
-CALIBRATION_FACTOR = 0.3742
+CALIBRATION_FACTOR = 0.0588
 """The channel chapter's fit (``calibration.factor`` in its results): the analytical default step finger's
 silicone stiffness times this bends as the side-walls finite-element finger does over the paper's pressures
-(1 mm mesh, 25-80 kPa: RMS residual 7.4 deg). Against the plane-strain section the fit was 0.082."""
+(1 mm mesh, the side walls' fitted stiffness; the 25-65 kPa points below a full turn: RMS residual 5.3 deg).
+With the full side walls smeared over the width the fit was 0.374; against the plane-strain section, 0.082."""
 
 
 def analytical_rows(channel: str, pressures, material="paper", **geometry) -> list[dict]:

@@ -17,12 +17,14 @@ what the model leaves out and its frames are on the book's methods page (The ana
 **What it gets wrong, and by how much.** The section counts the roof and the chamber walls
 as bending fibres that run the whole length of the finger; in a PneuNet the slots between
 the chamber units cut them down to the floor, and the end walls balloon into the slots,
-adding to the pressure's moment. So the model is too stiff: unscaled it bends 1.9 times
-less than the side-walls finite-element finger of the channel chapter at 25 kPa and 3.1
-times less at 80 kPa (the step channel). One fitted factor on the silicone's stiffness,
-``stiffness_factor`` = 0.374 of :func:`finger_model` (``softgrasp.fem.compare.CALIBRATION_FACTOR``,
-RMS residual 7.4 deg over 25-80 kPa), brings the bends together; the rig's calibrated finger
-and the sensitivity chapter use it (the methods page, The analytical finger's correction).
+adding to the pressure's moment. So the model is far too stiff: unscaled it bends about 20
+times less than the side-walls finite-element finger of the channel chapter at 25 kPa (9.6 deg
+against 188 deg, the step channel; that section's side walls are fitted to the 3D finger).
+One fitted factor on the silicone's stiffness, ``stiffness_factor`` = 0.0588 of
+:func:`finger_model` (``softgrasp.fem.compare.CALIBRATION_FACTOR``, RMS residual 5.3 deg over
+the 25-65 kPa points below a full turn), brings the bends together; the calibrated finger then
+turns fully at about 55 kPa, its ``max_pressure``. The rig's calibrated finger and the
+sensitivity chapter use it (the methods page, The analytical finger's correction).
 """
 
 from __future__ import annotations

@@ -181,8 +181,8 @@ def mullins(virgin: dict, soft: dict, paper_without: float, paper_with: float, r
                         note=f"raw peak {virgin['max_von_mises_mpa']:.4f} MPa"),
         verdict.compare("mullins-stress-with", soft["stress_mpa"], paper_with, rel_tol=rel_tol, basis="assumption",
                         unit="MPa", reason="as without; the direction is in the note",
-                        assumption="as without, plus preconditioning to 80 kPa and the assumed Ogden-Roxburgh "
-                                   "parameters",
+                        assumption="as without, plus preconditioning to 65 kPa (the highest of the paper's load cases "
+                                   "the step finger reaches) and the assumed Ogden-Roxburgh parameters",
                         note=f"raw peak {soft['max_von_mises_mpa']:.4f} MPa; with/without = {ratio:.3f} (paper "
                              f"{paper_with / paper_without:.3f}); bend {soft['bending_angle_deg']:.1f} vs "
                              f"{virgin['bending_angle_deg']:.1f} deg"),

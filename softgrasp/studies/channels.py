@@ -11,7 +11,7 @@ first) and returns the results by group. Groups (the side-walls section unless n
   under displacement control until it carries 1 N or the finger gives way, per channel,
   at each of :data:`SPHERE_PRESSURES`;
 - ``blocked``: the step finger with its tip held, from 5 to 80 kPa;
-- ``mullins``: 30 kPa, virgin and after preconditioning to 80 kPa;
+- ``mullins``: 30 kPa, virgin and after preconditioning to :data:`MULLINS_PRECONDITIONING`;
 - ``locking``: the step finger at 5 kPa with ``K/mu`` from 1e2 to 1e4;
 - ``open``: the closed-cell trap of the plane-strain section, the step finger at
   2 kPa with its chambers joined by an open feed channel, and closed;
@@ -58,6 +58,10 @@ BLOCKED_PRESSURES = (5e3, 10e3, 15e3, 20e3, 25e3, 45e3, 65e3, 80e3)
 CHECK_PRESSURES = (5e3, 10e3, 15e3, 20e3, 25e3)
 """Pressures (Pa) of the 2D rows of the 3D check."""
 
+MULLINS_PRECONDITIONING = 65e3
+"""The pressure (Pa) the Mullins case is ventilated to before 30 kPa: the highest of the paper's load cases that
+the step finger reaches in both modes (quick and full meshes; Newton stops it past a full turn short of 80 kPa)."""
+
 CHECK_UNITS = (1, 2, 3)
 """Chamber units of the 3D check."""
 
@@ -84,7 +88,7 @@ def study_cases(quick: bool) -> dict[str, list[Case]]:
                          for P in SPHERE_PRESSURES for c in CHANNELS],
         "blocked": [Case(pressures=BLOCKED_PRESSURES, quick=quick, blocked=True)],
         "mullins": [Case(pressures=(30e3,), quick=quick),
-                    Case(pressures=(30e3,), quick=quick, mullins_preconditioning=80e3)],
+                    Case(pressures=(30e3,), quick=quick, mullins_preconditioning=MULLINS_PRECONDITIONING)],
         "locking": [Case(pressures=(5e3,), quick=True, bulk_ratio=r) for r in (1e2, 1e3, 1e4)],
         "open": [Case(pressures=(2e3,), quick=quick, feed_channel=FEED_CHANNEL, section="plane-strain"),
                  Case(pressures=(2e3,), quick=quick, section="plane-strain")],
@@ -253,5 +257,5 @@ def check_rows(results) -> list[dict]:
 
 __all__ = ["CHANNELS", "CONVERGENCE_MM", "QUICK_CONVERGENCE_MM", "CONVERGENCE_UNITS", "GRASP_FORCE", "SPHERE_PRESSURES",
            "FEED_CHANNEL", "sphere_forces",
-           "BLOCKED_PRESSURES", "CHECK_PRESSURES", "CHECK_UNITS", "study_cases", "collect", "by_channel", "reached",
+           "BLOCKED_PRESSURES", "MULLINS_PRECONDITIONING", "CHECK_PRESSURES", "CHECK_UNITS", "study_cases", "collect", "by_channel", "reached",
            "common_pressures", "at_common", "slope_ratio", "check_rows"]
