@@ -132,7 +132,8 @@ def grasp_step_least_stress(grasp_stress: dict, force_n: float, reached_n: dict,
     Parameters
     ----------
     grasp_stress : dict
-        ``{channel: converged peak (MPa)}`` of the channels that carried the load.
+        ``{channel: converged peak (MPa)}`` of the channels that carried the load (compared only when all
+        three did).
     force_n : float
         The grasp force (N).
     reached_n : dict
@@ -146,7 +147,9 @@ def grasp_step_least_stress(grasp_stress: dict, force_n: float, reached_n: dict,
         The scorecard entry.
     """
     agrees = (min(grasp_stress, key=grasp_stress.get) == "step") if len(grasp_stress) == 3 else None
-    shown = ", ".join(f"{ch} {v:.3g}" for ch, v in grasp_stress.items()) or "no channel reached it"
+    missing = [ch for ch in reached_n if ch not in grasp_stress]
+    shown = (", ".join(f"{ch} {v:.3g}" for ch, v in grasp_stress.items()) or "no channel reached it") + (
+        f"; not carried by {', '.join(missing)}, so not compared" if grasp_stress and missing else "")
     return verdict.judge("fem-grasp-step-least-stress", ours=f"converged peak under {force_n:g} N at 25 kPa (MPa): "
                          f"{shown}", agrees=agrees, basis="assumption",
                          tolerance="the step channel's stress the smallest of the three",
@@ -181,8 +184,8 @@ def mullins(virgin: dict, soft: dict, paper_without: float, paper_with: float, r
                         note=f"raw peak {virgin['max_von_mises_mpa']:.4f} MPa"),
         verdict.compare("mullins-stress-with", soft["stress_mpa"], paper_with, rel_tol=rel_tol, basis="assumption",
                         unit="MPa", reason="as without; the direction is in the note",
-                        assumption="as without, plus preconditioning to 65 kPa (the highest of the paper's load cases "
-                                   "the step finger reaches) and the assumed Ogden-Roxburgh parameters",
+                        assumption="as without, plus preconditioning to 45 kPa (the highest of the paper's load cases "
+                                   "the step finger reaches on the way in both modes) and the assumed Ogden-Roxburgh parameters",
                         note=f"raw peak {soft['max_von_mises_mpa']:.4f} MPa; with/without = {ratio:.3f} (paper "
                              f"{paper_with / paper_without:.3f}); bend {soft['bending_angle_deg']:.1f} vs "
                              f"{virgin['bending_angle_deg']:.1f} deg"),

@@ -170,7 +170,7 @@ def entries(d: dict, jump_factor: float, stress_rel_tol: float) -> list[dict]:
         claims.step_least_stress(d["stress_at"], note=note),
         claims.step_most_bending(d["bend_at"], note="The 3D check: " + d["solid"]["sentence"]),
         claims.ramp_stress_jump(d["ratios"], jump_factor),
-        claims.grasp_step_least_stress(g["stress_mpa"] if g["full_load"] else {}, g["force_n"], g["reached_n"],
+        claims.grasp_step_least_stress(g["stress_mpa"], g["force_n"], g["reached_n"],
                                        GRASP_ASSUMPTION + "; " + claims.GEOMETRY),
         *claims.mullins(m0, m1, paper.value("experiments.csv", "max_stress_without_mullins"),
                         paper.value("experiments.csv", "max_stress_with_mullins"), stress_rel_tol),

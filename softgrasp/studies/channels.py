@@ -58,9 +58,10 @@ BLOCKED_PRESSURES = (5e3, 10e3, 15e3, 20e3, 25e3, 45e3, 65e3, 80e3)
 CHECK_PRESSURES = (5e3, 10e3, 15e3, 20e3, 25e3)
 """Pressures (Pa) of the 2D rows of the 3D check."""
 
-MULLINS_PRECONDITIONING = 65e3
+MULLINS_PRECONDITIONING = 45e3
 """The pressure (Pa) the Mullins case is ventilated to before 30 kPa: the highest of the paper's load cases that
-the step finger reaches in both modes (quick and full meshes; Newton stops it past a full turn short of 80 kPa)."""
+the step finger reaches on the way to it in both modes (a path straight to 65 kPa stops at 51 kPa on the quick
+mesh; Newton stops every path past a full turn short of 80 kPa)."""
 
 CHECK_UNITS = (1, 2, 3)
 """Chamber units of the 3D check."""

@@ -27,6 +27,8 @@ def test_grasp_and_mullins_verdicts_name_their_basis():
     g = claims.grasp_step_least_stress({"step": 0.1, "sine": 0.2, "ramp": 0.3}, 1.0, {"step": 1.0}, "assumed load")
     assert g["verdict"] == "conditional" and g["assumption"] == "assumed load"
     assert claims.grasp_step_least_stress({}, 1.0, {"step": 0.2}, "assumed load")["verdict"] == "pending"
+    part = claims.grasp_step_least_stress({"step": 0.1}, 1.0, {"step": 1.0, "sine": 0.0, "ramp": 0.0}, "assumed load")
+    assert part["verdict"] == "pending" and "step 0.1; not carried by sine, ramp" in part["our_value"]
     row = {"stress_mpa": 0.15, "max_von_mises_mpa": 0.2, "bending_angle_deg": 20.0}
     without, with_ = claims.mullins(row, dict(row, stress_mpa=0.17), 0.1498, 0.1752, 0.5)
     assert without["verdict"] == with_["verdict"] == "conditional"
