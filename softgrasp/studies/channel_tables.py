@@ -106,8 +106,9 @@ def mullins_table(d: dict) -> tuple:
     """
     pv = (paper.value("experiments.csv", "max_stress_without_mullins"),
           paper.value("experiments.csv", "max_stress_with_mullins"))
+    names = ("without Mullins", f"with Mullins (after {channels.MULLINS_PRECONDITIONING / 1e3:g} kPa)")
     rows = [[name, r["bending_angle_deg"], r["max_von_mises_mpa"], r["stress_mpa"], p]
-            for name, r, p in zip(("without Mullins", "with Mullins (after 80 kPa)"), d["mullins"], pv)]
+            for name, r, p in zip(names, d["mullins"], pv)]
     return ("finger at 30 kPa", "tip rotation (deg)", "raw peak (MPa)", "converged peak (MPa)", "paper (MPa)"), _shown(rows)
 
 

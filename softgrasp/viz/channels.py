@@ -18,8 +18,9 @@ from softgrasp.finger.geometry import CHANNELS, FingerGeometry, thinnest_wall
 from softgrasp.finger.model import finger_model
 from softgrasp.viz import fem, finger, style
 
-ANGLE_TOP = 200.0
-"""Top of the tip-rotation axes (deg): past it the plane-strain bound curls off the page."""
+ANGLE_TOP = 380.0
+"""Top of the tip-rotation axes (deg): a full turn and a little more (past it the plane-strain bound curls off
+the page)."""
 
 
 def profiles(mesh_size: float = 2e-3):
@@ -74,21 +75,23 @@ def sections(by_channel: dict, vmax: float, title: str, missing: str):
     return fig
 
 
-def mullins(results):
+def mullins(results, preconditioning):
     """Fig. 5: the finger without and with the Mullins effect (``results``: the two runs, virgin first), stacked,
     on one colour scale.
 
     Parameters
     ----------
     results : sequence of dict
-        The chapter's ``mullins`` runs: virgin, then preconditioned to 80 kPa.
+        The chapter's ``mullins`` runs: virgin, then preconditioned.
+    preconditioning : float
+        The pressure (Pa) the softened finger was ventilated to first.
 
     Returns
     -------
     matplotlib.figure.Figure
     """
     virgin, soft = results
-    return sections({"without Mullins": virgin, "with Mullins (after 80 kPa)": soft},
+    return sections({"without Mullins": virgin, f"with Mullins (after {preconditioning / 1e3:g} kPa)": soft},
                     fem.stress_scale((virgin, soft)), "30 kPa, {channel}", "{channel}: not reached")
 
 
@@ -116,7 +119,7 @@ def pressure_curves(runs: dict):
     a.set_title("Fig. 3a: stress (side walls)")
     b.set_title("Fig. 3b: bending angle")
     b.set_ylim(0, ANGLE_TOP)
-    b.legend(ncol=3)
+    b.legend(ncol=3, loc="center right", bbox_to_anchor=(1.0, 0.32))  # between the fingers and the analytical lines
     return fig
 
 

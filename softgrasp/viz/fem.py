@@ -28,8 +28,9 @@ def _section_frame(ax, title):
 def deformed(result, index=0, vmax=None, cmap="viridis", title=None, ax=None):
     """The deformed mesh of ``result["fields"][index]`` coloured by element von Mises stress.
 
-    The side walls (if modelled: out-of-plane layers over the cavities) are drawn paler, in
-    the same colours; the bottom layer as lines.
+    The side walls (if modelled: out-of-plane layers over the cavities) are drawn pale grey,
+    without a stress colour (their fitted stiffness makes their strain no wall's); the bottom
+    layer as lines.
 
     Parameters
     ----------
@@ -62,8 +63,8 @@ def deformed(result, index=0, vmax=None, cmap="viridis", title=None, ax=None):
     top = vmax if vmax is not None else float(np.quantile(vm[:ns], 0.99))
     ax.tripcolor(pts[0], pts[1], tri[:ns], facecolors=vm[:ns], cmap=cmap, vmin=0.0, vmax=top, shading="flat")
     if nw:
-        ax.tripcolor(pts[0], pts[1], tri[ns:ns + nw], facecolors=vm[ns:ns + nw], cmap=cmap, vmin=0.0, vmax=top,
-                     shading="flat", alpha=0.35)
+        ax.tripcolor(pts[0], pts[1], tri[ns:ns + nw], facecolors=np.zeros(nw), cmap="Greys", vmin=0.0, vmax=1.0,
+                     shading="flat", alpha=0.15)
     ax.triplot(pts[0], pts[1], tri[ns + nw:], color="k", lw=0.6)
     return _section_frame(ax, title)
 

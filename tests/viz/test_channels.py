@@ -26,7 +26,7 @@ def test_every_channel_figure_fits_the_text_column(quick):
     vmax = fem.stress_scale(runs["channels"])
     made = [figures.profiles(), figures.sections(d["sw"], vmax, "{channel}", "{channel}: not reached"),
             figures.pressure_curves(runs), figures.convergence(d), figures.open_channel(channels.FEED_CHANNEL),
-            figures.calibration(d, d["sw"]["step"], d["ps"]["step"]), figures.blocked(d), figures.mullins(runs["mullins"])]
+            figures.calibration(d, d["sw"]["step"], d["ps"]["step"]), figures.blocked(d), figures.mullins(runs["mullins"], 45e3)]
     for fig in made:
         assert style.check(fig) == []
         plt.close(fig)
