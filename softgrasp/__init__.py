@@ -26,7 +26,8 @@ A house grouped by concept; dependencies flow one way, from the foundations up
   :mod:`softgrasp.fem.rigid`, :mod:`softgrasp.fem.press`,
   :mod:`softgrasp.fem.model`, :mod:`softgrasp.fem.assembly`, :mod:`softgrasp.fem.state`,
   :mod:`softgrasp.fem.solver`, :mod:`softgrasp.fem.outputs`, :mod:`softgrasp.fem.case`, :mod:`softgrasp.fem.budget`,
-  :mod:`softgrasp.fem.study`, :mod:`softgrasp.fem.sweep`, :mod:`softgrasp.fem.records`, :mod:`softgrasp.fem.compare`; its 3D check:
+  :mod:`softgrasp.fem.study`, :mod:`softgrasp.fem.sweep`, :mod:`softgrasp.fem.records`, :mod:`softgrasp.fem.compare`,
+  :mod:`softgrasp.fem.fits`; its 3D check:
   :mod:`softgrasp.fem.solid_mesh`, :mod:`softgrasp.fem.solid`, :mod:`softgrasp.fem.solid_contact`, :mod:`softgrasp.fem.solid_solver`,
   :mod:`softgrasp.fem.solid_probe`, :mod:`softgrasp.fem.solid_study`, :mod:`softgrasp.fem.solid_budget`,
   :mod:`softgrasp.fem.solid_cache`
@@ -36,7 +37,7 @@ A house grouped by concept; dependencies flow one way, from the foundations up
   :mod:`softgrasp.rig.protocol`, :mod:`softgrasp.rig.experiments`
 - :mod:`softgrasp.studies` the computations behind the chapters: :mod:`softgrasp.studies.eta_force`,
   :mod:`softgrasp.studies.channels`, :mod:`softgrasp.studies.channel_claims`,
-  :mod:`softgrasp.studies.channel_report`, :mod:`softgrasp.studies.channel_tables`, :mod:`softgrasp.studies.solid_check`, :mod:`softgrasp.studies.rig`, :mod:`softgrasp.studies.reduction`
+  :mod:`softgrasp.studies.channel_report`, :mod:`softgrasp.studies.channel_tables`, :mod:`softgrasp.studies.solid_check`, :mod:`softgrasp.studies.side_wall_fit`, :mod:`softgrasp.studies.rig`, :mod:`softgrasp.studies.reduction`
   (the reduction's interval and counted failures), :mod:`softgrasp.studies.sobol` (Sobol' indices
   through SALib), :mod:`softgrasp.studies.rig_factors` (the rig's unstated assumptions),
   :mod:`softgrasp.studies.pressure_scan`, :mod:`softgrasp.studies.rules` (verdict rules),

@@ -44,12 +44,34 @@ PREFIX = "fem-side-wall-fit"
 
 
 def section_case(stiffness: float, units: int = FIT_UNITS) -> Case:
-    """The side-walls step finger of ``units`` units at the check's pressures, with side-wall stiffness ``stiffness``."""
+    """The side-walls step finger of ``units`` units at the check's pressures, with side-wall stiffness ``stiffness``.
+
+    Parameters
+    ----------
+    stiffness : float
+        The smeared side walls' share of their plane-stress stiffness, in ``[0, 1]``.
+    units : int
+        Chamber units.
+
+    Returns
+    -------
+    Case
+    """
     return Case(pressures=CHECK_PRESSURES, units=units, section="side-walls", side_wall_stiffness=float(stiffness))
 
 
 def fit_inputs(units: int = FIT_UNITS) -> dict:
-    """What the fit depends on: the solid run's cache key, the section's inputs (its factor left out), the method."""
+    """What the fit depends on: the solid run's cache key, the section's inputs (its factor left out), the method.
+
+    Parameters
+    ----------
+    units : int
+        Chamber units of the fitted finger.
+
+    Returns
+    -------
+    dict
+    """
     doc = sweep.cache_inputs(section_case(1.0, units))
     doc["inputs"]["case"] = {k: v for k, v in doc["inputs"]["case"].items() if k != "side_wall_stiffness"}
     return {"solid": solid_cache.cache_key(solid_cases((units,))[0]), "section": doc,
@@ -116,6 +138,13 @@ def fit(cache_dir=solid_cache.GENERATED, units: int = FIT_UNITS, progress: bool 
 
 def side_wall_fit(cache_dir=solid_cache.GENERATED, units: int = FIT_UNITS) -> dict:
     """The recorded fit, or ``{}`` when it is missing, with a ``sentence``.
+
+    Parameters
+    ----------
+    cache_dir : str or pathlib.Path
+        Where the record is.
+    units : int
+        Chamber units of the fitted finger.
 
     Returns
     -------
