@@ -18,6 +18,7 @@ channel did not reach is not compared.
 from __future__ import annotations
 
 from softgrasp import verdict
+from softgrasp.studies.channels import MULLINS_PRECONDITIONING
 
 GEOMETRY = ("softgrasp's default finger (the paper gives no dimensions: 100 mm long, ten 9 mm units, "
             "12 mm chambers, one outer contour for the three channels) in the side-walls section, whose side walls' "
@@ -184,8 +185,9 @@ def mullins(virgin: dict, soft: dict, paper_without: float, paper_with: float, r
                         note=f"raw peak {virgin['max_von_mises_mpa']:.4f} MPa"),
         verdict.compare("mullins-stress-with", soft["stress_mpa"], paper_with, rel_tol=rel_tol, basis="assumption",
                         unit="MPa", reason="as without; the direction is in the note",
-                        assumption="as without, plus preconditioning to 45 kPa (the highest of the paper's load cases "
-                                   "the step finger reaches on the way in both modes) and the assumed Ogden-Roxburgh parameters",
+                        assumption=f"as without, plus preconditioning to {MULLINS_PRECONDITIONING / 1e3:g} kPa (the "
+                                   "highest of the paper's load cases the step finger reaches on the way in both "
+                                   "modes) and the assumed Ogden-Roxburgh parameters",
                         note=f"raw peak {soft['max_von_mises_mpa']:.4f} MPa; with/without = {ratio:.3f} (paper "
                              f"{paper_with / paper_without:.3f}); bend {soft['bending_angle_deg']:.1f} vs "
                              f"{virgin['bending_angle_deg']:.1f} deg"),

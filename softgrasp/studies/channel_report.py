@@ -84,7 +84,6 @@ def digest(runs: dict, quick: bool) -> dict:
     distributed = channels.by_channel(runs["grasp"])
     d["grasp"] = {"force_n": force, "load": "sphere",
                   "reached_n": channels.sphere_forces(runs["grasp_sphere"]).get(25.0, {}),
-                  "full_load": len(full) == len(sphere),
                   "stress_mpa": {c: r["rows"][0]["stress_mpa"] for c, r in full.items()},
                   "stress_at_largest_mpa": {c: r["rows"][0]["stress_mpa"] for c, r in sphere.items()
                                             if r["rows"][0]["reached"]},

@@ -108,23 +108,28 @@ def fit(cache_dir=solid_cache.GENERATED, units: int = FIT_UNITS, progress: bool 
     solid = solid_cache.load(solid_cases((units,))[0], cache_dir, fields=False)
     if solid is None:
         raise ValueError(f"units: no cached 3D run of {units} unit(s) to fit on (run softgrasp.studies.solid_check.run_check)")
-    evaluated = []
+    evaluated, paired = [], {}  # every run once: Brent's method asks for the bracket's ends again, and its root
+
+    def pairs_at(log_k):
+        if log_k not in paired:
+            paired[log_k] = _pairs(run(section_case(math.exp(log_k), units))["rows"], solid["rows"])
+        return paired[log_k]
 
     def objective(log_k):
-        k = math.exp(log_k)
-        pairs = _pairs(run(section_case(k, units))["rows"], solid["rows"])
-        logs = [math.log(a["bending_angle_deg"] / b["bending_angle_deg"]) for a, b in pairs]
-        evaluated.append({"stiffness": k, "mean_log_ratio": float(np.mean(logs)), "pressures": len(logs)})
-        if progress:
-            print(f"side-wall stiffness {k:.5g}: mean log ratio {evaluated[-1]['mean_log_ratio']:+.4f}", flush=True)
-        return evaluated[-1]["mean_log_ratio"]
+        fresh = log_k not in paired
+        value = float(np.mean([math.log(a["bending_angle_deg"] / b["bending_angle_deg"]) for a, b in pairs_at(log_k)]))
+        if fresh:
+            evaluated.append({"stiffness": math.exp(log_k), "mean_log_ratio": value, "pressures": len(paired[log_k])})
+            if progress:
+                print(f"side-wall stiffness {math.exp(log_k):.5g}: mean log ratio {value:+.4f}", flush=True)
+        return value
 
     lo, hi = (math.log(v) for v in BRACKET)
     if objective(lo) * objective(hi) > 0:
         raise ValueError("side_wall_stiffness: the section does not cross the solid finger's bend over "
                          f"[{BRACKET[0]:g}, {BRACKET[1]:g}]")
-    k = math.exp(brentq(objective, lo, hi, xtol=XTOL))
-    pairs = _pairs(run(section_case(k, units))["rows"], solid["rows"])
+    log_k = brentq(objective, lo, hi, xtol=XTOL)
+    k, pairs = math.exp(log_k), pairs_at(log_k)
     rows = [{"pressure_kpa": a["pressure_kpa"], "bending_angle_deg": a["bending_angle_deg"],
              "solid_deg": b["bending_angle_deg"], "difference": a["bending_angle_deg"] / b["bending_angle_deg"] - 1,
              "difference_chord": a["bending_angle_chord_deg"] / b["bending_angle_chord_deg"] - 1,
